@@ -1,0 +1,3 @@
+from motionsynth.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,231 @@
+"""Skeletons: joint names, parents, rest offsets and named body parts.
+
+A `Skeleton` is the static half of a motion. It knows its kinematic tree (``parents[j]`` is the parent of
+joint ``j``, ``-1`` for the root), the rest-pose offset of every joint from its parent in metres, and which
+joints form each named body part, so that masks such as ``joints:left_arm`` work on every skeleton.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+#: The body parts every skeleton must name, so that part masks work on all of them.
+BODY_PARTS = ("left_arm", "right_arm", "left_leg", "right_leg", "torso", "head", "upper_body", "lower_body")
+
+
+class SkeletonError(ValueError):
+    """A skeleton definition is inconsistent (cyclic or missing parent, wrong sizes, unknown part)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Skeleton:
+    """A kinematic tree.
+
+    Attributes:
+        name: short identifier, e.g. ``"cmu38"``; checkpoints compare skeletons by name, joints and parents.
+        joint_names: one unique name per joint, length J.
+        parents: parent index per joint, length J; exactly one ``-1`` (the root).
+        offsets: (J, 3) float32 rest offsets from the parent, metres, Y up (root offset is its rest position).
+        parts: body-part name -> joint indices.
+    """
+
+    name: str
+    joint_names: tuple[str, ...]
+    parents: tuple[int, ...]
+    offsets: np.ndarray = field(repr=False)
+    parts: Mapping[str, tuple[int, ...]] = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "joint_names", tuple(str(n) for n in self.joint_names))
+        object.__setattr__(self, "parents", tuple(int(p) for p in self.parents))
+        offsets = np.asarray(self.offsets, dtype=np.float32)
+        object.__setattr__(self, "offsets", offsets)
+        object.__setattr__(self, "parts", {k: tuple(int(i) for i in v) for k, v in dict(self.parts).items()})
+        J = len(self.joint_names)
+        if J == 0:
+            raise SkeletonError(f"skeleton {self.name!r} has no joints")
+        if len(set(self.joint_names)) != J:
+            dup = sorted({n for n in self.joint_names if self.joint_names.count(n) > 1})
+            raise SkeletonError(f"skeleton {self.name!r}: duplicate joint names {dup}")
+        if len(self.parents) != J:
+            raise SkeletonError(f"skeleton {self.name!r}: {len(self.parents)} parents for {J} joints")
+        if offsets.shape != (J, 3):
+            raise SkeletonError(f"skeleton {self.name!r}: offsets have shape {offsets.shape}, expected ({J}, 3)")
+        roots = [j for j, p in enumerate(self.parents) if p == -1]
+        if len(roots) != 1:
+            raise SkeletonError(f"skeleton {self.name!r}: expected exactly one root (parent -1), found {roots}")
+        for j, p in enumerate(self.parents):
+            if p != -1 and not 0 <= p < J:
+                raise SkeletonError(
+                    f"skeleton {self.name!r}: joint {j} ({self.joint_names[j]}) has missing parent index {p}"
+                )
+        for j in range(J):  # walk up from every joint; more than J steps means a cycle
+            k, steps = j, 0
+            while k != -1:
+                k, steps = self.parents[k], steps + 1
+                if steps > J:
+                    raise SkeletonError(
+                        f"skeleton {self.name!r}: cyclic parents through joint {j} ({self.joint_names[j]})"
+                    )
+        for part, idx in self.parts.items():
+            bad = [i for i in idx if not 0 <= i < J]
+            if bad:
+                raise SkeletonError(f"skeleton {self.name!r}: part {part!r} names joints {bad} outside 0..{J - 1}")
+
+    # ------------------------------------------------------------------ structure
+    @property
+    def num_joints(self) -> int:
+        return len(self.joint_names)
+
+    @property
+    def root(self) -> int:
+        return self.parents.index(-1)
+
+    def index(self, joint: str | int) -> int:
+        """Index of a joint given by name or index."""
+        if isinstance(joint, (int, np.integer)):
+            if not 0 <= int(joint) < self.num_joints:
+                raise SkeletonError(f"joint index {joint} outside 0..{self.num_joints - 1} of {self.name!r}")
+            return int(joint)
+        try:
+            return self.joint_names.index(joint)
+        except ValueError:
+            raise SkeletonError(
+                f"skeleton {self.name!r} has no joint {joint!r}; joints are {', '.join(self.joint_names)}"
+            ) from None
+
+    def children(self, j: int) -> list[int]:
+        return [c for c, p in enumerate(self.parents) if p == j]
+
+    def topological_order(self) -> list[int]:
+        """Joints ordered so that every parent comes before its children."""
+        order, frontier = [], [self.root]
+        while frontier:
+            j = frontier.pop(0)
+            order.append(j)
+            frontier.extend(self.children(j))
+        return order
+
+    def part(self, name: str) -> tuple[int, ...]:
+        """Joint indices of a named body part, or of a single joint given by name."""
+        if name in self.parts:
+            return self.parts[name]
+        if name in self.joint_names:
+            return (self.joint_names.index(name),)
+        raise SkeletonError(
+            f"skeleton {self.name!r} has no body part or joint {name!r}; parts are {', '.join(sorted(self.parts))}"
+        )
+
+    # ------------------------------------------------------------------ geometry
+    @property
+    def rest_bone_lengths(self) -> np.ndarray:
+        """(J,) rest length of the bone from each joint's parent to it, metres (0 for the root)."""
+        lengths = np.linalg.norm(self.offsets, axis=-1).astype(np.float32)
+        lengths[self.root] = 0.0
+        return lengths
+
+    def bone_lengths(self, positions: np.ndarray) -> np.ndarray:
+        """(..., J) distance from each joint to its parent in ``positions`` (..., J, 3); 0 for the root."""
+        positions = np.asarray(positions)
+        parents = np.array([p if p >= 0 else j for j, p in enumerate(self.parents)])
+        return np.linalg.norm(positions - positions[..., parents, :], axis=-1)
+
+    def rest_positions(self) -> np.ndarray:
+        """(J, 3) joint positions of the rest pose (offsets accumulated down the tree)."""
+        pos = np.zeros((self.num_joints, 3), dtype=np.float32)
+        for j in self.topological_order():
+            p = self.parents[j]
+            pos[j] = self.offsets[j] + (pos[p] if p >= 0 else 0.0)
+        return pos
+
+    # ------------------------------------------------------------------ identity and serialisation
+    def same_structure(self, other: "Skeleton") -> bool:
+        return self.joint_names == other.joint_names and self.parents == other.parents
+
+    def __eq__(self, other: object) -> bool:
+        return (
+            isinstance(other, Skeleton)
+            and self.name == other.name
+            and self.same_structure(other)
+            and np.allclose(self.offsets, other.offsets, atol=1e-6)
+        )
+
+    def __hash__(self) -> int:
+        return hash((self.name, self.joint_names, self.parents))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "name": self.name,
+            "joint_names": list(self.joint_names),
+            "parents": list(self.parents),
+            "offsets": np.round(self.offsets.astype(np.float64), 7).tolist(),
+            "parts": {k: list(v) for k, v in self.parts.items()},
+        }
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any]) -> "Skeleton":
+        missing = {"name", "joint_names", "parents", "offsets"} - set(d)
+        if missing:
+            raise SkeletonError(f"skeleton record lacks {sorted(missing)}")
+        return cls(d["name"], d["joint_names"], d["parents"], np.asarray(d["offsets"], np.float32), d.get("parts", {}))
+
+
+def derive_parts(joint_names: Sequence[str], parents: Sequence[int]) -> dict[str, tuple[int, ...]]:
+    """Guess the standard body parts from joint names (``Left``/``_L``/``l`` prefixes, ``Arm``/``Leg`` words).
+
+    Used for skeletons that come without a hand-made part table (BVH files, users' arrays). Every joint lands
+    in exactly one of left_arm, right_arm, left_leg, right_leg, head or torso; upper_body and lower_body are
+    unions of those.
+    """
+    J = len(joint_names)
+    children: dict[int, list[int]] = {j: [] for j in range(J)}
+    for j, p in enumerate(parents):
+        if p >= 0:
+            children[p].append(j)
+
+    def side(name: str) -> str | None:
+        n = name.lower()
+        if n.startswith(("left", "l_", "l.")) or n.endswith(("_l", ".l", "left")) or "left" in n:
+            return "left"
+        if n.startswith(("right", "r_", "r.")) or n.endswith(("_r", ".r", "right")) or "right" in n:
+            return "right"
+        if len(n) > 1 and n[0] in "lr" and n[1:2].isalpha() and n[1:] in _CMU_LIKE_WORDS:
+            return "left" if n[0] == "l" else "right"
+        return None
+
+    def limb(name: str) -> str | None:
+        n = name.lower()
+        if any(w in n for w in ("leg", "hip", "thigh", "knee", "shin", "foot", "toe", "ankle", "femur", "tibia")):
+            return "leg"
+        if any(w in n for w in ("arm", "shoulder", "clav", "elbow", "hand", "wrist", "finger", "thumb", "humerus",
+                                 "radius", "collar")):
+            return "arm"
+        if any(w in n for w in ("head", "neck", "nose", "eye", "jaw")):
+            return "head"
+        return None
+
+    label = ["torso"] * J
+    for j in range(J):
+        s, l = side(joint_names[j]), limb(joint_names[j])
+        if s and l in ("leg", "arm"):
+            label[j] = f"{s}_{l}"
+        elif l == "head":
+            label[j] = "head"
+    # End sites and unnamed children inherit their parent's part.
+    for j in range(J):
+        if label[j] == "torso" and parents[j] >= 0 and label[parents[j]] != "torso" and limb(joint_names[j]) is None:
+            label[j] = label[parents[j]]
+    parts = {p: tuple(j for j in range(J) if label[j] == p) for p in ("left_arm", "right_arm", "left_leg",
+                                                                      "right_leg", "torso", "head")}
+    parts["upper_body"] = tuple(sorted(parts["left_arm"] + parts["right_arm"] + parts["head"] +
+                                       tuple(j for j in parts["torso"] if parents[j] >= 0)))
+    root = list(parents).index(-1)
+    parts["lower_body"] = tuple(sorted(parts["left_leg"] + parts["right_leg"] + (root,)))
+    return parts
+
+
+_CMU_LIKE_WORDS = {"hipjoint", "femur", "tibia", "foot", "toes", "clavicle", "humerus", "radius", "wrist", "hand",
+                   "fingers", "thumb", "hip", "knee", "ankle", "toe", "shoulder", "elbow"}
