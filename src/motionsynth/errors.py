@@ -4,6 +4,8 @@ from motionsynth.motion import MotionError
 from motionsynth.paths import DataRootError
 from motionsynth.skeleton import SkeletonError
 from motionsynth.formats.expmap import FormatError
+from motionsynth.masks import MaskError
+from motionsynth.render import RenderError
 
-USER_ERRORS: tuple[type[Exception], ...] = (MotionError, SkeletonError, FormatError, DataRootError,
-                                            FileNotFoundError, IsADirectoryError)
+USER_ERRORS: tuple[type[Exception], ...] = (MotionError, SkeletonError, FormatError, DataRootError, MaskError,
+                                            RenderError, FileNotFoundError, IsADirectoryError)

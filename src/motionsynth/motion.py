@@ -30,6 +30,7 @@ class Motion:
         labels: optional labels, e.g. ``{"action": "walking", "style": "elderly"}``.
         source: the file it was read from, if any.
         format: the reader that produced it (``"bvh"``, ``"cmu-expmap"``, ...), if any.
+        extras: reader-specific records that writers may use, e.g. ``"bvh_hierarchy"`` (the parsed BVH layout).
     """
 
     positions: np.ndarray
@@ -38,6 +39,7 @@ class Motion:
     labels: dict[str, str] = field(default_factory=dict)
     source: str | None = None
     format: str | None = None
+    extras: dict[str, Any] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         self.positions = np.asarray(self.positions, dtype=np.float32)

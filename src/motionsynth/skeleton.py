@@ -7,6 +7,7 @@ joints form each named body part, so that masks such as ``joints:left_arm`` work
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence
 
@@ -177,23 +178,31 @@ def derive_parts(joint_names: Sequence[str], parents: Sequence[int]) -> dict[str
     """Guess the standard body parts from joint names (``Left``/``_L``/``l`` prefixes, ``Arm``/``Leg`` words).
 
     Used for skeletons that come without a hand-made part table (BVH files, users' arrays). Every joint lands
-    in exactly one of left_arm, right_arm, left_leg, right_leg, head or torso; upper_body and lower_body are
-    unions of those.
+    in exactly one of left_arm, right_arm, left_leg, right_leg, head or torso. Joints below a limb or the head
+    (end sites, fingers, toes) join their parent's part. lower_body is the legs plus the pelvis: the joints the
+    legs hang from and everything above them up to the root (``Hips`` and a ``joint_Root`` above it);
+    upper_body is every other joint.
     """
     J = len(joint_names)
-    children: dict[int, list[int]] = {j: [] for j in range(J)}
-    for j, p in enumerate(parents):
-        if p >= 0:
-            children[p].append(j)
+
+    def tokens(name: str) -> list[str]:
+        # "UpperArm_L" -> upper, arm, l; "LeftUpLeg" -> left, up, leg; "lhipjoint_dup" -> lhipjoint, dup
+        spaced = re.sub(r"(?<=[a-z0-9])(?=[A-Z])", " ", name)
+        return [t for t in re.split(r"[^A-Za-z0-9]+", spaced.lower()) if t]
 
     def side(name: str) -> str | None:
-        n = name.lower()
-        if n.startswith(("left", "l_", "l.")) or n.endswith(("_l", ".l", "left")) or "left" in n:
+        n, toks = name.lower(), tokens(name)
+        if "left" in n or "l" in toks:
             return "left"
-        if n.startswith(("right", "r_", "r.")) or n.endswith(("_r", ".r", "right")) or "right" in n:
+        if "right" in n or "r" in toks:
             return "right"
-        if len(n) > 1 and n[0] in "lr" and n[1:2].isalpha() and n[1:] in _CMU_LIKE_WORDS:
-            return "left" if n[0] == "l" else "right"
+        if n.startswith(("l_", "l.")) or n.endswith(("_l", ".l")):
+            return "left"
+        if n.startswith(("r_", "r.")) or n.endswith(("_r", ".r")):
+            return "right"
+        first = toks[0] if toks else ""
+        if len(first) > 1 and first[0] in "lr" and first[1:] in _CMU_LIKE_WORDS:  # CMU's lfemur, rhipjoint
+            return "left" if first[0] == "l" else "right"
         return None
 
     def limb(name: str) -> str | None:
@@ -207,23 +216,39 @@ def derive_parts(joint_names: Sequence[str], parents: Sequence[int]) -> dict[str
             return "head"
         return None
 
+    children: dict[int, list[int]] = {j: [] for j in range(J)}
+    for j, p in enumerate(parents):
+        if p >= 0:
+            children[p].append(j)
+    root = list(parents).index(-1)
+    order, frontier = [], [root]
+    while frontier:
+        j = frontier.pop(0)
+        order.append(j)
+        frontier.extend(children[j])
+
     label = ["torso"] * J
-    for j in range(J):
-        s, l = side(joint_names[j]), limb(joint_names[j])
-        if s and l in ("leg", "arm"):
-            label[j] = f"{s}_{l}"
-        elif l == "head":
+    for j in order:  # parents first, so chains below a limb inherit it all the way down
+        s, kind = side(joint_names[j]), limb(joint_names[j])
+        parent_label = label[parents[j]] if parents[j] >= 0 else "torso"
+        if s and kind in ("leg", "arm"):
+            label[j] = f"{s}_{kind}"
+        elif parent_label != "torso":
+            label[j] = parent_label
+        elif kind == "head":
             label[j] = "head"
-    # End sites and unnamed children inherit their parent's part.
-    for j in range(J):
-        if label[j] == "torso" and parents[j] >= 0 and label[parents[j]] != "torso" and limb(joint_names[j]) is None:
-            label[j] = label[parents[j]]
     parts = {p: tuple(j for j in range(J) if label[j] == p) for p in ("left_arm", "right_arm", "left_leg",
                                                                       "right_leg", "torso", "head")}
-    parts["upper_body"] = tuple(sorted(parts["left_arm"] + parts["right_arm"] + parts["head"] +
-                                       tuple(j for j in parts["torso"] if parents[j] >= 0)))
-    root = list(parents).index(-1)
-    parts["lower_body"] = tuple(sorted(parts["left_leg"] + parts["right_leg"] + (root,)))
+    # The pelvis: every joint that a leg hangs from, and its ancestors.
+    legs = set(parts["left_leg"] + parts["right_leg"])
+    pelvis = {root}
+    for j in legs:
+        k = parents[j]
+        while k >= 0 and k not in legs:
+            pelvis.add(k)
+            k = parents[k]
+    parts["lower_body"] = tuple(sorted(legs | pelvis))
+    parts["upper_body"] = tuple(j for j in range(J) if j not in legs and j not in pelvis)
     return parts
 
 

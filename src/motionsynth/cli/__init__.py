@@ -8,7 +8,7 @@ import importlib
 import sys
 
 # module name -> it defines register(subparsers); order is the order of `motionsynth --help`.
-_COMMAND_MODULES = ("data", "train", "synth", "evaluate", "serve")
+_COMMAND_MODULES = ("data", "render", "train", "synth", "evaluate", "serve")
 
 
 class CLIError(Exception):

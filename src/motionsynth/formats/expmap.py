@@ -23,7 +23,7 @@ class FormatError(ValueError):
 
 def read_float_table(path: Path, columns: int) -> np.ndarray:
     """(T, columns) float64 from a comma-separated text file, refusing short rows, junk and NaN by line."""
-    rows = []
+    rows, linenos = [], []
     with open(path, "r", encoding="utf-8", errors="replace") as f:
         for lineno, line in enumerate(f, start=1):
             line = line.strip()
@@ -33,17 +33,22 @@ def read_float_table(path: Path, columns: int) -> np.ndarray:
             if len(fields) != columns:
                 raise FormatError(f"{path}: line {lineno} has {len(fields)} values, expected {columns}"
                                   + (" (truncated frame?)" if len(fields) < columns else ""))
-            try:
-                values = [float(x) for x in fields]
-            except ValueError:
-                bad = next(x for x in fields if not _is_float(x))
-                raise FormatError(f"{path}: line {lineno} holds a non-number {bad.strip()!r}") from None
-            if not np.all(np.isfinite(values)):
-                raise FormatError(f"{path}: line {lineno} holds NaN or infinite values")
-            rows.append(values)
+            rows.append(fields)
+            linenos.append(lineno)
     if not rows:
         raise FormatError(f"{path}: no frames")
-    return np.asarray(rows, dtype=np.float64)
+    try:  # numpy parses the strings in one go; only a failure needs the slow search for the culprit
+        table = np.array(rows, dtype=np.float64)
+    except ValueError:
+        for lineno, fields in zip(linenos, rows):
+            bad = next((x for x in fields if not _is_float(x)), None)
+            if bad is not None:
+                raise FormatError(f"{path}: line {lineno} holds a non-number {bad.strip()!r}") from None
+        raise
+    finite = np.isfinite(table).all(axis=1)
+    if not finite.all():
+        raise FormatError(f"{path}: line {linenos[int(np.argmin(finite))]} holds NaN or infinite values")
+    return table
 
 
 def _is_float(x: str) -> bool:

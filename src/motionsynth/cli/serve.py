@@ -1,0 +1,58 @@
+"""``motionsynth serve``: the local web editor (open a clip, mask it, draw samples, download BVH)."""
+
+from __future__ import annotations
+
+import argparse
+import ipaddress
+import sys
+
+from motionsynth.cli import CLIError, add_data_root
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "serve", help="start the local web editor",
+        description="Serve the motion editor at http://HOST:PORT/ (page and JSON API; schema at /openapi.json). "
+                    "Demo clips come from the test splits under the data root.")
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on (default 127.0.0.1: this machine only; the server has no login)")
+    p.add_argument("--port", type=int, default=8000, help="TCP port (default 8000)")
+    p.add_argument("--checkpoint", default=None, metavar="FILE",
+                   help="model checkpoint (default: the pretrained one shipped with motionsynth)")
+    add_data_root(p)
+    p.add_argument("--max-upload-mb", type=float, default=20.0, help="largest accepted upload (default 20)")
+    p.add_argument("--max-frames", type=int, default=20_000, help="longest accepted motion (default 20000)")
+    p.add_argument("--max-samples", type=int, default=16, help="most samples per request (default 16)")
+    p.set_defaults(handler=run_serve)
+
+
+def run_serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from motionsynth.synthesize import load
+    from motionsynth.web import Limits, create_app
+
+    if not 0 < args.port < 65536:
+        raise CLIError(f"--port must be in 1..65535, got {args.port}")
+    if min(args.max_upload_mb, args.max_frames, args.max_samples) <= 0:
+        raise CLIError("--max-upload-mb, --max-frames and --max-samples must be positive")
+    if not _is_loopback(args.host):
+        print(f"warning: serving on {args.host}: anyone who can reach this address can use the editor "
+              "(it has no login)", file=sys.stderr)
+    synthesizer = load(args.checkpoint)
+    limits = Limits(max_upload_bytes=int(args.max_upload_mb * 2**20), max_frames=args.max_frames,
+                    max_samples=args.max_samples)
+    app = create_app(synthesizer, data_root=args.data_root, limits=limits)
+    shown = f"[{args.host}]" if ":" in args.host else args.host
+    print(f"motionsynth editor: http://{shown}:{args.port}/  (Ctrl+C to stop)", file=sys.stderr)
+    uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
+    return 0
+
+
+def _is_loopback(host: str) -> bool:
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False

@@ -1,0 +1,53 @@
+"""``motionsynth train``: train the CVAE on a dataset (one process, or many under torchrun)."""
+
+from __future__ import annotations
+
+import argparse
+
+from motionsynth.cli import add_data_root
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("train", help="train the CVAE (checkpoints resume exactly; torchrun for several processes)",
+                       description="Train the unified CVAE. Under `torchrun --nproc-per-node N -m motionsynth train "
+                                   "...` it trains with DistributedDataParallel, rank 0 writing checkpoints.")
+    p.add_argument("--data", default="cmu", help="cmu | bandai | h36m | bvh:DIR | npz:DIR (default: cmu)")
+    add_data_root(p)
+    p.add_argument("--preset", default="cpu", choices=["cpu", "paper"], help="model and optimiser sizes")
+    p.add_argument("--steps", type=int, default=None, help="total training steps (default: the preset's)")
+    p.add_argument("--batch-size", type=int, default=None)
+    p.add_argument("--lr", type=float, default=None)
+    p.add_argument("--seed", type=int, default=None)
+    p.add_argument("--val-every", type=int, default=None)
+    p.add_argument("--checkpoint-every", type=int, default=None)
+    p.add_argument("--keep-checkpoints", type=int, default=None, help="step checkpoints to keep (default 2)")
+    p.add_argument("--one-branch", action="store_true", help="ablation: one-branch CVAE")
+    p.add_argument("--no-aam", action="store_true", help="ablation: plain instance norm instead of AAM")
+    p.add_argument("--no-attention", action="store_true", help="ablation: no self-/cross-attention")
+    p.add_argument("--no-adversarial", action="store_true", help="train without discriminators and classifier")
+    p.add_argument("--bf16", action="store_true", help="bf16 mixed precision (GPUs)")
+    p.add_argument("--device", default=None, help="cpu, cuda, cuda:1 (default: cuda when available)")
+    p.add_argument("--out", required=True, metavar="RUN_DIR", help="run folder: checkpoints, logs, TensorBoard")
+    p.add_argument("--resume", action="store_true", help="continue the run in RUN_DIR from its latest checkpoint")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from motionsynth.config import preset, with_overrides
+    from motionsynth.train import train
+
+    cfg = preset(args.preset)
+    cfg.data = args.data
+    cfg = with_overrides(cfg, steps=args.steps, batch_size=args.batch_size, lr=args.lr, seed=args.seed,
+                         val_every=args.val_every, checkpoint_every=args.checkpoint_every,
+                         keep_checkpoints=args.keep_checkpoints)
+    if args.one_branch:
+        cfg.train.two_branch = False
+    if args.no_adversarial:
+        cfg.train.w_adversarial = 0.0
+    cfg.model.use_aam = not args.no_aam
+    cfg.model.use_attention = not args.no_attention
+    cfg.train.bf16 = args.bf16
+    trainer = train(cfg, args.out, data_root=args.data_root, resume=args.resume, device=args.device)
+    print(f"finished at step {trainer.step}; checkpoint in {args.out}")
+    return 0

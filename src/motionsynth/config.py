@@ -1,0 +1,106 @@
+"""Every hyper-parameter in plain dataclasses, with the two presets of the project: ``paper`` and ``cpu``."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, fields, replace
+from typing import Any
+
+
+@dataclass
+class ModelConfig:
+    """Network sizes (see DESIGN.md, "The model"). ``num_joints`` and label counts come from the data."""
+
+    window: int = 128  # T, frames per window; divisible by 8
+    num_joints: int = 38
+    widths: tuple[int, int] = (128, 256)  # C1 at T, C2 at T/2 .. T/8 (the paper's 128 -> 256 -> 256)
+    latent_channels: int = 256  # z has latent_channels x T/8 entries
+    num_actions: int = 0
+    num_styles: int = 0
+    time_channels: int = 16  # sinusoidal time encoding fed to the modulation
+    attention_heads: int = 4
+    use_aam: bool = True  # ablation switch: Action-Adaptive Modulation (plain instance norm when off)
+    use_attention: bool = True  # ablation switch: self- and cross-attention at T/8, T/4, T/2
+    disc_width: int = 128  # discriminators and action classifier
+    # Not in the paper: fill missing entries with the linear interpolation of the given ones (instead of zeros)
+    # and let the decoder predict residuals from it; a small model then starts at the baseline's quality.
+    residual: bool = False
+
+    def __post_init__(self) -> None:
+        self.widths = tuple(self.widths)
+        if self.window % 8:
+            raise ValueError(f"window must be divisible by 8 (three halvings), got {self.window}")
+
+
+@dataclass
+class TrainConfig:
+    """Optimisation and loss weights (the paper's values in the ``paper`` preset)."""
+
+    batch_size: int = 128
+    steps: int = 100_000
+    lr: float = 1e-4
+    betas: tuple[float, float] = (0.0, 0.999)
+    two_branch: bool = True  # ablation switch: False = one-branch CVAE (z from the posterior only)
+    w_appearance: float = 20.0
+    w_kl: float = 20.0 * 4  # times the number of output scales, as in the authors' code
+    w_adversarial: float = 1.0  # 0 switches the discriminators off entirely
+    w_feature_matching: float = 1.0
+    w_classifier: float = 1.0
+    label_dropout: float = 0.1  # share of windows trained without labels, so generation works unlabelled too
+    rotate: bool = True  # random rotation about the vertical axis
+    seed: int = 0
+    log_every: int = 10
+    val_every: int = 500
+    checkpoint_every: int = 500
+    keep_checkpoints: int = 2
+    val_windows: int = 256
+    grad_clip: float = 10.0
+    bf16: bool = False  # mixed precision on GPUs
+
+    def __post_init__(self) -> None:
+        self.betas = tuple(self.betas)
+
+
+@dataclass
+class Config:
+    model: ModelConfig = field(default_factory=ModelConfig)
+    train: TrainConfig = field(default_factory=TrainConfig)
+    data: str = "cmu"
+    fps: float = 60.0
+    preset: str = "paper"
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "Config":
+        known_m = {f.name for f in fields(ModelConfig)}
+        known_t = {f.name for f in fields(TrainConfig)}
+        return cls(
+            model=ModelConfig(**{k: v for k, v in d.get("model", {}).items() if k in known_m}),
+            train=TrainConfig(**{k: v for k, v in d.get("train", {}).items() if k in known_t}),
+            data=d.get("data", "cmu"),
+            fps=float(d.get("fps", 60.0)),
+            preset=d.get("preset", "paper"),
+        )
+
+
+def preset(name: str) -> Config:
+    """``paper``: the published sizes (T=128, widths 128/256, latent 256, batch 128, Adam 1e-4, betas (0, 0.999)).
+    ``cpu``: a model that learns something real in about 30 minutes on 2 CPU cores (T=64, widths 64/128,
+    latent 64, batch 32, a higher learning rate and lighter KL/adversarial weights, justified in the README)."""
+    if name == "paper":
+        return Config(preset="paper")
+    if name == "cpu":
+        return Config(
+            model=ModelConfig(window=64, widths=(64, 128), latent_channels=32, disc_width=48, attention_heads=4,
+                              residual=True),
+            train=TrainConfig(batch_size=32, lr=5e-4, betas=(0.5, 0.999), w_kl=1.0, w_adversarial=0.1,
+                              w_feature_matching=0.5, w_classifier=0.1, val_every=250, checkpoint_every=250,
+                              val_windows=128),
+            preset="cpu",
+        )
+    raise ValueError(f"unknown preset {name!r}: use 'paper' or 'cpu'")
+
+
+def with_overrides(cfg: Config, **train_overrides: Any) -> Config:
+    return replace(cfg, train=replace(cfg.train, **{k: v for k, v in train_overrides.items() if v is not None}))

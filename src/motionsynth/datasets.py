@@ -1,0 +1,330 @@
+"""Training and test data: which clips, at which frame rate, cut into windows, in the model's representation.
+
+The model sees a window of T frames as root-relative joint positions with the root's own channels replaced by
+its trajectory (relative to an anchor frame, height kept), normalised per channel so that values sit inside
+(-1, 1), the range of the decoder's tanh outputs. :func:`to_features` and :func:`from_features` are exact
+inverses given the anchor.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+from motionsynth.motion import Motion
+from motionsynth.paths import DataRootError, dataset_dir
+from motionsynth.skeleton import Skeleton
+
+#: Frame rate each named dataset is used at by the model: CMU takes every 2nd frame of its 120 Hz files as the
+#: published loaders do; Bandai-Namco is used at its native 30 fps; Human3.6M at 50 Hz / 5 = 10 Hz as the paper.
+DATASET_FPS = {"cmu": 60.0, "bandai": 30.0, "h36m": 10.0}
+#: Published Human3.6M split of the prediction benchmarks (Martinez et al.): S5 is the test subject.
+H36M_TRAIN_SUBJECTS = ("S1", "S6", "S7", "S8", "S9", "S11")
+H36M_TEST_SUBJECTS = ("S5",)
+#: Fixed Bandai-Namco split: clips 001-006 of every (content, style) pair train, 007-008 test.
+BANDAI_TEST_IDS = (7, 8)
+
+
+class DatasetError(ValueError):
+    """A dataset name, split or folder is not usable."""
+
+
+# --------------------------------------------------------------------------------------------- clip loading
+def dataset_name(spec: str) -> str:
+    """``cmu``, ``bandai``, ``h36m``, ``bvh:DIR`` or ``npz:DIR`` -> the short name used for rates and records."""
+    return spec.split(":", 1)[0]
+
+
+def load_clips(spec: str, split: str = "train", data_root: str | Path | None = None) -> list[Motion]:
+    """Every clip of a dataset split, read into canonical motions at the file's own frame rate.
+
+    Args:
+        spec: ``cmu`` | ``bandai`` | ``h36m`` (folders of the data root) or ``bvh:DIR`` | ``npz:DIR`` (a user's
+            own folder; files whose name contains ``test`` form the test split, or a ``test/`` sub-folder).
+        split: ``train`` or ``test``.
+        data_root: the folder holding ``cmu_mocap/``, ``bandai_namco_2/``, ``h36m/`` (default $MOTIONSYNTH_DATA).
+    """
+    if split not in ("train", "test"):
+        raise DatasetError(f"split must be 'train' or 'test', got {split!r}")
+    kind, _, folder = spec.partition(":")
+    if kind == "cmu":
+        from motionsynth.formats.expmap import read_cmu_expmap
+
+        files = sorted((dataset_dir("cmu_mocap", data_root) / split).glob("*/*.txt"))
+        if not files:
+            raise DataRootError(f"no CMU-Mocap files under {dataset_dir('cmu_mocap', data_root) / split}")
+        clips = [read_cmu_expmap(f)[1:] for f in files]  # frame 0 of every file is a rest (T) pose
+        for clip in clips:  # walking_extra holds more walking: one action label, the folder kept as "subset"
+            if clip.labels.get("action") == "walking_extra":
+                clip.labels.update(action="walking", subset="walking_extra")
+        return clips
+    if kind == "bandai":
+        from motionsynth.formats.bvh import read_bvh
+
+        files = sorted((dataset_dir("bandai_namco_2", data_root) / "data").glob("*.bvh"))
+        if not files:
+            raise DataRootError(f"no BVH files under {dataset_dir('bandai_namco_2', data_root) / 'data'}")
+        keep = [f for f in files if (_clip_id(f) in BANDAI_TEST_IDS) == (split == "test")]
+        return [read_bvh(f) for f in keep]
+    if kind == "h36m":
+        from motionsynth.formats.h36m import read_h36m_dir
+
+        subjects = H36M_TRAIN_SUBJECTS if split == "train" else H36M_TEST_SUBJECTS
+        return read_h36m_dir(dataset_dir("h36m", data_root), subjects=subjects)
+    if kind in ("bvh", "npz"):
+        if not folder:
+            raise DatasetError(f"{kind}: needs a folder, e.g. --data {kind}:/path/to/clips")
+        from motionsynth.formats import load_directory
+
+        report = load_directory(Path(folder).expanduser())
+        if report.skipped:
+            for path, why in report.skipped:
+                print(f"skipped {path}: {why}")
+        motions = [m for m in report.motions if _is_test_file(m.source) == (split == "test")]
+        if not motions:
+            raise DatasetError(f"{spec}: no {split} clips (test clips have 'test' in their path)")
+        return motions
+    raise DatasetError(f"unknown dataset {spec!r}: use cmu, bandai, h36m, bvh:DIR or npz:DIR")
+
+
+def _clip_id(path: Path) -> int:
+    m = re.search(r"_(\d+)$", path.stem)
+    if not m:
+        raise DatasetError(f"{path}: Bandai-Namco file names end in _NNN (the clip id)")
+    return int(m.group(1))
+
+
+def _is_test_file(source: str | None) -> bool:
+    return bool(source) and "test" in Path(source).as_posix().lower()
+
+
+# --------------------------------------------------------------------------------------------- representation
+def anchor_frame(mask: np.ndarray, root: int) -> int:
+    """The frame whose root position anchors the trajectory: the first frame where the root is given, else 0."""
+    given = np.flatnonzero(mask[:, root])
+    return int(given[0]) if len(given) else 0
+
+
+def to_features(positions: np.ndarray, root: int, anchor: int | np.ndarray) -> np.ndarray:
+    """Model features from joint positions.
+
+    Args:
+        positions: (..., T, J, 3) metres.
+        root: root joint index.
+        anchor: frame (or (...,) frames) whose root x/z become the trajectory's origin.
+    Returns:
+        (..., T, J, 3): joints relative to the root, except the root's own entry, which holds the root position
+        relative to the anchor's ground point (x, z shifted; height y kept).
+    """
+    positions = np.asarray(positions, dtype=np.float32)
+    feats = positions - positions[..., root : root + 1, :]
+    origin = ground_origin(positions, root, anchor)
+    feats[..., root, :] = positions[..., root, :] - origin[..., None, :]
+    return feats
+
+
+def ground_origin(positions: np.ndarray, root: int, anchor: int | np.ndarray) -> np.ndarray:
+    """(..., 3) the root's ground point (x, 0, z) at the anchor frame(s) of (..., T, J, 3) positions."""
+    traj = np.asarray(positions)[..., :, root, :]
+    index = np.broadcast_to(np.asarray(anchor, np.int64), traj.shape[:-2])[..., None, None]
+    origin = np.take_along_axis(traj, index, axis=-2)[..., 0, :].copy()
+    origin[..., 1] = 0.0
+    return origin
+
+
+def from_features(features: np.ndarray, root: int, origin: np.ndarray | None = None) -> np.ndarray:
+    """Joint positions (..., T, J, 3) from features; ``origin`` (..., 3) is the anchor's ground point (x, 0, z)."""
+    features = np.asarray(features, dtype=np.float32)
+    root_pos = features[..., root : root + 1, :]
+    if origin is not None:
+        root_pos = root_pos + np.asarray(origin, np.float32)[..., None, None, :]
+    out = features + root_pos
+    out[..., root : root + 1, :] = root_pos
+    return out
+
+
+@dataclass
+class Normalizer:
+    """Per-channel affine normalisation ``(x - mean) / scale`` of (J, 3) features, fitted on training windows."""
+
+    mean: np.ndarray  # (J, 3)
+    scale: np.ndarray  # (J, 3)
+
+    def normalize(self, feats: np.ndarray) -> np.ndarray:
+        return ((feats - self.mean) / self.scale).astype(np.float32)
+
+    def denormalize(self, x: np.ndarray) -> np.ndarray:
+        return (x * self.scale + self.mean).astype(np.float32)
+
+    @classmethod
+    def fit(cls, windows: np.ndarray, root: int, margin: float = 1.25) -> "Normalizer":
+        """Fit on (N, T, J, 3) position windows anchored at their first frame.
+
+        The scale is the largest deviation from the mean seen in training times ``margin``, so training data maps
+        inside (-1/margin, 1/margin) and test data has headroom before the tanh saturates.
+        """
+        feats = to_features(windows, root, 0).reshape(-1, windows.shape[-2], 3)
+        mean = feats.mean(axis=0)
+        scale = np.abs(feats - mean).max(axis=0) * margin
+        scale = np.maximum(scale, 1e-3)  # zero-offset duplicate joints never move relative to their parent
+        return cls(mean.astype(np.float32), scale.astype(np.float32))
+
+    def to_dict(self) -> dict:
+        return {"mean": self.mean.round(6).tolist(), "scale": self.scale.round(6).tolist()}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Normalizer":
+        return cls(np.asarray(d["mean"], np.float32), np.asarray(d["scale"], np.float32))
+
+
+# --------------------------------------------------------------------------------------------- windows
+class WindowDataset:
+    """Clips resampled to one frame rate, from which fixed-length windows are drawn.
+
+    Random windows (training) pick a clip with probability proportional to its number of windows, a random
+    start, and a random rotation about the vertical axis (global orientation is part of the representation, so
+    the model should see every heading). Clips shorter than the window are skipped and reported.
+    """
+
+    def __init__(self, clips: Sequence[Motion], fps: float, window: int, labels: dict[str, list[str]] | None = None,
+                 root: int | None = None):
+        if not clips:
+            raise DatasetError("no clips to build windows from")
+        self.fps, self.window = float(fps), int(window)
+        self.skeleton: Skeleton = clips[0].skeleton
+        self.root = trajectory_joint(clips) if root is None else root
+        resampled, self.skipped = [], []
+        for clip in clips:
+            if not clip.skeleton.same_structure(self.skeleton):
+                raise DatasetError(f"{clip.source}: skeleton {clip.skeleton.name!r} differs from "
+                                   f"{self.skeleton.name!r} of the first clip")
+            r = clip.resample(fps) if abs(clip.fps - fps) > 1e-6 else clip
+            (resampled if r.num_frames >= window else self.skipped).append(r)
+        if not resampled:
+            raise DatasetError(f"every clip is shorter than the window of {window} frames at {fps:g} fps")
+        self.clips = resampled
+        self.labels = labels if labels is not None else collect_labels(self.clips)
+        self._counts = np.array([c.num_frames - window + 1 for c in self.clips])
+        self._p = self._counts / self._counts.sum()
+
+    def __len__(self) -> int:
+        return len(self.clips)
+
+    @property
+    def num_windows(self) -> int:
+        return int(self._counts.sum())
+
+    def label_indices(self, clip: Motion) -> dict[str, int]:
+        """Label name -> index (``-1`` when the clip lacks a label or it is unknown to the dataset)."""
+        return {k: (names.index(clip.labels[k]) if clip.labels.get(k) in names else -1)
+                for k, names in self.labels.items()}
+
+    def sample(self, batch: int, rng: np.random.Generator, rotate: bool = True) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """(B, T, J, 3) random windows and their label indices {"action": (B,), "style": (B,)}."""
+        clip_idx = rng.choice(len(self.clips), size=batch, p=self._p)
+        starts = (rng.random(batch) * self._counts[clip_idx]).astype(np.int64)
+        yaw = rng.uniform(-np.pi, np.pi, size=batch) if rotate else np.zeros(batch)
+        out = np.empty((batch, self.window, self.skeleton.num_joints, 3), np.float32)
+        labels = {k: np.empty(batch, np.int64) for k in self.labels}
+        for b, (c, s) in enumerate(zip(clip_idx, starts)):
+            out[b] = rotate_about_y(self.clips[c].positions[s : s + self.window], yaw[b], self.root)
+            for k, v in self.label_indices(self.clips[c]).items():
+                labels[k][b] = v
+        return out, labels
+
+    def sliding_windows(self, stride: int) -> tuple[np.ndarray, list[tuple[int, int]]]:
+        """Every window at the given stride: (N, T, J, 3) and the (clip index, start frame) of each."""
+        wins, where = [], []
+        for ci, clip in enumerate(self.clips):
+            for s in range(0, clip.num_frames - self.window + 1, stride):
+                wins.append(clip.positions[s : s + self.window])
+                where.append((ci, s))
+        return np.stack(wins), where
+
+
+def trajectory_joint(clips: Sequence[Motion]) -> int:
+    """The joint whose path is the character's trajectory: the skeleton's root, unless the root never moves
+    (BVH files such as Bandai-Namco's keep a static ``joint_Root`` above the hips), then its only child."""
+    skeleton = clips[0].skeleton
+    root = skeleton.root
+    still = all(np.ptp(c.positions[:, root], axis=0).max() < 1e-6 for c in clips)
+    children = skeleton.children(root)
+    return children[0] if still and len(children) == 1 else root
+
+
+def rotate_about_y(positions: np.ndarray, angle: float, root: int) -> np.ndarray:
+    """Rotate (T, J, 3) positions about the vertical axis through the first frame's root."""
+    c, s = np.cos(angle), np.sin(angle)
+    rot = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]], np.float32)
+    pivot = positions[0, root].copy()
+    pivot[1] = 0.0
+    return ((positions - pivot) @ rot.T + pivot).astype(np.float32)
+
+
+def collect_labels(clips: Sequence[Motion]) -> dict[str, list[str]]:
+    """Sorted label names per label kind (``action``, ``style``) over clips."""
+    kinds: dict[str, set[str]] = {}
+    for c in clips:
+        for k, v in c.labels.items():
+            if k in ("action", "style"):
+                kinds.setdefault(k, set()).add(v)
+    return {k: sorted(v) for k, v in sorted(kinds.items())}
+
+
+@dataclass
+class Representation:
+    """Positions <-> the model's (B, K, T) normalised series, for one skeleton and dataset.
+
+    ``encode`` also returns the *base*: the missing entries filled by linear interpolation in time of the given
+    ones (the normalised mean pose where nothing is given), which residual models build on.
+    """
+
+    normalizer: Normalizer
+    root: int  # trajectory joint
+
+    def anchors(self, mask: np.ndarray) -> np.ndarray:
+        return np.array([anchor_frame(m, self.root) for m in mask])
+
+    def encode(self, positions: np.ndarray, mask: np.ndarray, keep_missing: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """(B, T, J, 3) positions and (B, T, J) mask -> series and base, both (B, K, T) float32.
+
+        ``keep_missing`` (training) encodes the missing entries too (the posterior needs them); otherwise they are
+        never read, so they may hold anything, NaN included.
+        """
+        from motionsynth.baselines import linear_interpolation
+
+        positions = np.asarray(positions, np.float32)
+        mask = np.asarray(mask, bool)
+        B, T, J, _ = positions.shape
+        anchors = self.anchors(mask)
+        has_any = mask.any(axis=(1, 2))
+        filled = np.where(mask[..., None], positions, 0.0).astype(np.float32)
+        if has_any.any():
+            filled[has_any] = linear_interpolation(filled[has_any], mask[has_any]).astype(np.float32)
+        base = self.normalizer.normalize(to_features(filled, self.root, anchors))
+        base[~has_any] = 0.0
+        source = positions if keep_missing else filled
+        series = self.normalizer.normalize(to_features(source, self.root, anchors))
+        flat = lambda a: np.ascontiguousarray(a.reshape(B, T, J * 3).transpose(0, 2, 1))
+        return flat(series), flat(base)
+
+    def decode(self, series: np.ndarray, positions: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """(B, K, T) series -> (B, T, J, 3) positions, the anchor's ground point taken from the given positions,
+        given entries copied back exactly."""
+        B, K, T = series.shape
+        feats = self.normalizer.denormalize(np.asarray(series).transpose(0, 2, 1).reshape(B, T, K // 3, 3))
+        safe = np.where(mask[..., None], positions, 0.0)
+        out = from_features(feats, self.root, ground_origin(safe, self.root, self.anchors(mask)))
+        return np.where(mask[..., None], positions, out).astype(np.float32)
+
+    def to_dict(self) -> dict:
+        return {"normalizer": self.normalizer.to_dict(), "trajectory_joint": self.root}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Representation":
+        return cls(Normalizer.from_dict(d["normalizer"]), int(d["trajectory_joint"]))

@@ -1,0 +1,826 @@
+"""BVH (Biovision hierarchy) files: a reader for any channel layout and rotation order, and a writer that fits
+joint rotations to joint positions.
+
+Conventions, as BVH means them:
+
+- A joint's channels are read left to right. Its rotation channels, e.g. ``Zrotation Xrotation Yrotation``,
+  compose intrinsically in that order: ``R = Rz(a) @ Rx(b) @ Ry(c)`` for column vectors (scipy's upper-case
+  ``"ZXY"``). Angles are in degrees.
+- World transforms run down the tree: ``p_j = p_parent + G_parent @ t_j`` and ``G_j = G_parent @ R_j``, where
+  ``t_j`` is the joint's OFFSET, except that each position channel a joint has replaces that component of its
+  OFFSET for the frame (on the ROOT and on any other joint, as the Bandai-Namco files, with 6 channels on
+  every joint, need it).
+- End Sites become joints named ``<parent>_end`` only when their OFFSET is non-zero: a zero one sits on its
+  parent and carries nothing. Either way they stay in the :class:`BVHHierarchy`, so the writer re-emits them.
+- A ROOT that never moves and whose only child carries the translation (Bandai-Namco's ``joint_Root`` stays
+  at the origin while ``Hips`` walks away) is a placeholder: by default it is left out of the skeleton, so that
+  the skeleton's root is the joint that moves, root-relative positions mean what they should and every bone is
+  rigid. ``keep_static_root=True`` keeps it; the hierarchy keeps it either way for the writer.
+
+The canonical :class:`~motionsynth.motion.Motion` is in metres, right-handed, Y up; the reader converts units
+(``unit``) and Z-up files (``up="z"``), and the writer writes Y-up files in centimetres by default.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import json
+import re
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from motionsynth.formats.expmap import FormatError
+from motionsynth.motion import Motion
+from motionsynth.skeleton import Skeleton, derive_parts
+
+#: Metres per file unit, by name.
+UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001, "inch": 0.0254}
+_CHANNELS = {c.lower(): c for c in ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")}
+# (x, y, z) of a right-handed Z-up file -> (x, z, -y): right-handed, Y up.
+_Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+#: The joints of the Bandai-Namco-Research-Motiondataset BVH files (without the static ``joint_Root``).
+BANDAI_JOINTS = ("Hips", "Spine", "Chest", "Neck", "Head", "Shoulder_L", "UpperArm_L", "LowerArm_L", "Hand_L",
+                 "Shoulder_R", "UpperArm_R", "LowerArm_R", "Hand_R", "UpperLeg_L", "LowerLeg_L", "Foot_L", "Toes_L",
+                 "UpperLeg_R", "LowerLeg_R", "Foot_R", "Toes_R")
+
+
+# ============================================================================================== hierarchy
+@dataclass(frozen=True)
+class BVHJoint:
+    """One ROOT, JOINT or End Site of a BVH hierarchy, as written in the file (file units and axes)."""
+
+    name: str
+    parent: int  # index into BVHHierarchy.joints, -1 for the ROOT
+    offset: tuple[float, float, float]
+    channels: tuple[str, ...] = ()  # canonical spelling, e.g. ("Xposition", ..., "Zrotation", "Xrotation", ...)
+    end_site: bool = False
+
+    @property
+    def rotation_order(self) -> str:
+        """Axes of the rotation channels in file order, e.g. ``"ZXY"`` ('' if none)."""
+        return "".join(c[0] for c in self.channels if c.endswith("rotation"))
+
+    @property
+    def has_position(self) -> bool:
+        return any(c.endswith("position") for c in self.channels)
+
+
+@dataclass(frozen=True)
+class BVHHierarchy:
+    """The layout of a BVH file, kept on a motion (``motion.extras["bvh_hierarchy"]``) so that
+    :func:`write_bvh` can reproduce it.
+
+    Attributes:
+        joints: every ROOT/JOINT/End Site in file order (parents before children).
+        skeleton_joints: for each skeleton joint, the index of its entry in ``joints``.
+        scale: metres per file unit.
+        up: ``"y"`` or ``"z"``, the file's up axis.
+        fixed_channels: channel values of joints left out of the skeleton that have channels (a static ROOT),
+            constant over the clip.
+        frame_time: seconds per frame as written in the file.
+    """
+
+    joints: tuple[BVHJoint, ...]
+    skeleton_joints: tuple[int, ...]
+    scale: float
+    up: str = "y"
+    fixed_channels: Mapping[int, tuple[float, ...]] = field(default_factory=dict)
+    frame_time: float | None = None
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """Names of the skeleton joints, in skeleton order."""
+        return tuple(self.joints[h].name for h in self.skeleton_joints)
+
+    def to_y_up(self, v: np.ndarray) -> np.ndarray:
+        """File axes -> Y-up axes for (..., 3) vectors (units unchanged)."""
+        return np.asarray(v, np.float64) @ _Z_UP_TO_Y_UP.T if self.up == "z" else np.asarray(v, np.float64)
+
+
+# ============================================================================================== reading
+def read_bvh(path: str | Path, labels: Mapping[str, str] | None = None, unit: str | float = "auto",
+             up: str = "y", keep_static_root: bool = False) -> Motion:
+    """Read a BVH file into joint positions in metres, right-handed, Y up.
+
+    Args:
+        path: the ``.bvh`` file (LF or CRLF line ends, any indentation).
+        labels: labels to attach; by default they come from a Bandai-Namco JSON beside the file
+            (``{"content": i, "style": k}`` indexing ``../cfg/content_label.txt`` / ``style_label.txt``), else
+            from a file name ``dataset-2_{content}_{style}_{id}.bvh``, else none.
+        unit: ``"auto"`` (by the figure's size: a frame's bounding box under 10 units across is metres, under
+            700 centimetres, else millimetres; inches are not guessed), ``"m"``, ``"cm"``, ``"mm"``, ``"inch"``,
+            or metres per file unit as a number.
+        up: the file's up axis, ``"y"`` or ``"z"`` (right-handed Z up is turned into right-handed Y up).
+        keep_static_root: keep a ROOT that never moves and only carries a translating child (see the module
+            docstring); by default it is dropped from the skeleton.
+    Returns:
+        A :class:`Motion` with ``format="bvh"`` and ``extras["bvh_hierarchy"]``, the parsed
+        :class:`BVHHierarchy`.
+    Raises:
+        FormatError: naming the file and line of any malformed part (missing brace, unknown channel, wrong
+            number of values on a frame line, NaN, a Frames count that does not match the lines).
+    """
+    path = Path(path)
+    if up not in ("y", "z"):
+        raise ValueError(f"up must be 'y' or 'z', got {up!r}")
+    text = path.read_text(encoding="utf-8", errors="replace")
+    lines = text.splitlines()
+    motion_line = next((i for i, line in enumerate(lines) if line.strip().upper() == "MOTION"), None)
+    if motion_line is None:
+        raise FormatError(f"{path}: no MOTION line (the file must have a HIERARCHY then a MOTION section)")
+    joints = _parse_hierarchy(path, lines[:motion_line])
+    channels, frame_time = _parse_motion(path, lines, motion_line, sum(len(j.channels) for j in joints))
+
+    local_t, local_r = _local_transforms(joints, channels)
+    world_p, _ = _world_transforms(joints, local_t, local_r)  # (T, H, 3) file units and axes
+
+    static_root = not keep_static_root and _is_static_root(joints, channels)
+    include = [h for h, j in enumerate(joints)
+               if not (j.end_site and not np.any(j.offset)) and not (static_root and h == 0)]
+    if up == "z":
+        world_p = world_p @ _Z_UP_TO_Y_UP.T
+    scale = _unit_scale(path, unit, world_p[:, include])
+    positions = (world_p[:, include] * scale).astype(np.float32)
+
+    skeleton = _skeleton_from(joints, include, world_p, scale, up)
+    fixed = {0: tuple(float(v) for v in channels[0, : len(joints[0].channels)])} if static_root else {}
+    hierarchy = BVHHierarchy(tuple(joints), tuple(include), float(scale), up, fixed, frame_time)
+    fps = _fps_from_frame_time(frame_time)
+    if labels is None:
+        labels = bandai_labels(path)
+    return Motion(positions, skeleton, fps, labels=dict(labels), source=str(path), format="bvh",
+                  extras={"bvh_hierarchy": hierarchy})
+
+
+def _tokens(line: str) -> list[str]:
+    return re.findall(r"[{}]|[^\s{}]+", line)
+
+
+def _parse_hierarchy(path: Path, lines: Sequence[str]) -> list[BVHJoint]:
+    """ROOT/JOINT/End Site entries in file order, from the lines before MOTION."""
+    stream = [(tok, no) for no, line in enumerate(lines, start=1) for tok in _tokens(line)]
+    pos = 0
+    joints: list[BVHJoint] = []
+
+    def err(msg: str, lineno: int) -> FormatError:
+        return FormatError(f"{path}: line {lineno}: {msg}")
+
+    def take(what: str) -> tuple[str, int]:
+        nonlocal pos
+        if pos >= len(stream):
+            last = stream[-1][1] if stream else 1
+            raise err(f"file ends inside the hierarchy; expected {what}", last)
+        tok, no = stream[pos]
+        pos += 1
+        return tok, no
+
+    def rest_of_line(lineno: int) -> list[str]:
+        nonlocal pos
+        out = []
+        while pos < len(stream) and stream[pos][1] == lineno and stream[pos][0] != "{":
+            out.append(stream[pos][0])
+            pos += 1
+        return out
+
+    def floats(n: int, what: str, lineno: int) -> list[float]:
+        vals = []
+        for _ in range(n):
+            tok, no = take(what)
+            try:
+                v = float(tok)
+            except ValueError:
+                raise err(f"{what} needs {n} numbers, found {tok!r}", no) from None
+            if not np.isfinite(v):
+                raise err(f"{what} holds a non-finite value {tok!r}", no)
+            vals.append(v)
+        return vals
+
+    def body(name: str, parent: int, opened_at: int, end_site: bool = False) -> None:
+        tok, no = take("'{'")
+        if tok != "{":
+            raise err(f"expected '{{' to open {name!r}, found {tok!r}", no)
+        index = len(joints)
+        offset: list[float] | None = None
+        chans: tuple[str, ...] | None = None
+        joints.append(BVHJoint(name, parent, (0.0, 0.0, 0.0), (), end_site))
+        while True:
+            if pos >= len(stream):
+                raise err(f"missing '}}' closing {name!r} (opened at line {opened_at})", stream[-1][1])
+            tok, no = take("'}'")
+            key = tok.upper()
+            if tok == "}":
+                break
+            if key == "OFFSET":
+                offset = floats(3, "OFFSET", no)
+            elif key == "CHANNELS" and not end_site:
+                ntok, nno = take("a channel count")
+                try:
+                    n = int(ntok)
+                except ValueError:
+                    raise err(f"CHANNELS needs a count, found {ntok!r}", nno) from None
+                names = []
+                for _ in range(n):
+                    ctok, cno = take("a channel name")
+                    canonical = _CHANNELS.get(ctok.lower())
+                    if canonical is None:
+                        raise err(f"unknown channel {ctok!r} (known: {', '.join(_CHANNELS.values())})", cno)
+                    names.append(canonical)
+                if len(set(names)) != len(names):
+                    raise err(f"joint {name!r} lists a channel twice: {' '.join(names)}", nno)
+                chans = tuple(names)
+            elif key == "JOINT" and not end_site:
+                child = " ".join(rest_of_line(no))
+                if not child:
+                    raise err("JOINT without a name", no)
+                body(child, index, no)
+            elif key == "END" and not end_site:
+                site, sno = take("'Site'")
+                if site.upper() != "SITE":
+                    raise err(f"expected 'End Site', found 'End {site}'", sno)
+                body(f"{name}_end", index, no, end_site=True)
+            elif key in ("ROOT", "MOTION", "HIERARCHY"):
+                raise err(f"unexpected {tok!r} inside {name!r}: a '}}' is missing before it", no)
+            else:
+                raise err(f"unexpected {tok!r} in {'End Site of ' if end_site else ''}{name!r}", no)
+        if offset is None:
+            raise err(f"{'End Site of ' + name[:-4] if end_site else repr(name)} has no OFFSET", opened_at)
+        if chans is None and not end_site:
+            raise err(f"joint {name!r} has no CHANNELS line", opened_at)
+        joints[index] = BVHJoint(name, parent, tuple(offset), chans or (), end_site)
+
+    tok, no = take("HIERARCHY")
+    if tok.upper() != "HIERARCHY":
+        raise err(f"a BVH file starts with HIERARCHY, found {tok!r}", no)
+    tok, no = take("ROOT")
+    if tok.upper() != "ROOT":
+        raise err(f"expected ROOT, found {tok!r}", no)
+    root_name = " ".join(rest_of_line(no))
+    if not root_name:
+        raise err("ROOT without a name", no)
+    body(root_name, -1, no)
+    if pos < len(stream):
+        tok, no = stream[pos]
+        if tok == "}":
+            raise err("one '}' too many after the ROOT's block", no)
+        raise err(f"unexpected {tok!r} after the ROOT's block (one ROOT per file)", no)
+    names = [j.name for j in joints]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise FormatError(f"{path}: joint names occur twice: {', '.join(dup)}")
+    return joints
+
+
+def _parse_motion(path: Path, lines: Sequence[str], motion_line: int, num_channels: int) -> tuple[np.ndarray, float]:
+    """(T, C) channel values and the frame time from the MOTION section (``motion_line`` is 0-based)."""
+    rest = [(i + 1, line.strip()) for i, line in enumerate(lines[motion_line + 1:], start=motion_line + 1)]
+    rest = [(no, line) for no, line in rest if line]
+    if len(rest) < 2:
+        raise FormatError(f"{path}: line {motion_line + 1}: MOTION must be followed by 'Frames:' and 'Frame Time:'")
+    (fno, fline), (tno, tline) = rest[0], rest[1]
+    m = re.fullmatch(r"frames\s*:\s*(\S+)", fline, flags=re.IGNORECASE)
+    if not m:
+        raise FormatError(f"{path}: line {fno}: expected 'Frames: N', found {fline[:40]!r}")
+    try:
+        frames = int(m.group(1))
+    except ValueError:
+        raise FormatError(f"{path}: line {fno}: the frame count {m.group(1)!r} is not a whole number") from None
+    m = re.fullmatch(r"frame\s+time\s*:\s*(\S+)", tline, flags=re.IGNORECASE)
+    if not m:
+        raise FormatError(f"{path}: line {tno}: expected 'Frame Time: SECONDS', found {tline[:40]!r}")
+    try:
+        frame_time = float(m.group(1))
+    except ValueError:
+        frame_time = float("nan")
+    if not (np.isfinite(frame_time) and frame_time > 0):
+        raise FormatError(f"{path}: line {tno}: Frame Time must be a positive number of seconds, got {m.group(1)!r}")
+    data = rest[2:]
+    if frames <= 0:
+        raise FormatError(f"{path}: line {fno}: the file has {frames} frames; a motion needs at least one")
+    if num_channels == 0:
+        raise FormatError(f"{path}: no joint has channels, so nothing moves")
+    split = [line.split() for _, line in data]
+    for (no, _), vals in zip(data, split):
+        if len(vals) != num_channels:
+            hint = " (truncated frame?)" if len(vals) < num_channels else ""
+            raise FormatError(f"{path}: line {no} has {len(vals)} values, the hierarchy has {num_channels} "
+                              f"channels{hint}")
+    if len(data) != frames:
+        where = f"lines {data[0][0]}-{data[-1][0]}" if data else "none"
+        raise FormatError(f"{path}: line {fno}: 'Frames: {frames}' but {len(data)} frame lines follow ({where})")
+    try:
+        values = np.array([v for vals in split for v in vals], dtype=np.float64).reshape(frames, num_channels)
+    except ValueError:
+        for (no, _), vals in zip(data, split):
+            for v in vals:
+                try:
+                    float(v)
+                except ValueError:
+                    raise FormatError(f"{path}: line {no} holds a non-number {v!r}") from None
+        raise
+    bad = ~np.isfinite(values)
+    if bad.any():
+        row = int(np.argwhere(bad)[0, 0])
+        raise FormatError(f"{path}: line {data[row][0]} holds NaN or infinite values (frame {row})")
+    return values, frame_time
+
+
+def _local_transforms(joints: Sequence[BVHJoint], channels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(T, H, 3) local translations (file units) and (T, H, 3, 3) local rotations from the channel values."""
+    T, H = channels.shape[0], len(joints)
+    trans = np.broadcast_to(np.array([j.offset for j in joints], np.float64), (T, H, 3)).copy()
+    rots = np.broadcast_to(np.eye(3), (T, H, 3, 3)).copy()
+    by_order: dict[str, tuple[list[int], list[np.ndarray]]] = {}  # one scipy call per rotation order
+    col = 0
+    for h, joint in enumerate(joints):
+        angles, order = [], ""
+        for name in joint.channels:
+            axis = "XYZ".index(name[0])
+            if name.endswith("position"):
+                trans[:, h, axis] = channels[:, col]
+            else:
+                angles.append(channels[:, col])
+                order += name[0]
+            col += 1
+        if order:
+            by_order.setdefault(order, ([], []))[0].append(h)
+            by_order[order][1].append(np.stack(angles, axis=1))
+    for order, (which, angles) in by_order.items():
+        stacked = np.stack(angles, axis=1).reshape(-1, len(order))  # (T * n, k), frame-major
+        mats = Rotation.from_euler(order, stacked, degrees=True).as_matrix()
+        rots[:, which] = mats.reshape(T, len(which), 3, 3)
+    return trans, rots
+
+
+def _world_transforms(joints: Sequence[BVHJoint], trans: np.ndarray, rots: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """(T, H, 3) world positions and (T, H, 3, 3) world rotations; joints are in file order, parents first."""
+    T, H = trans.shape[:2]
+    pos = np.zeros((T, H, 3))
+    glob = np.zeros((T, H, 3, 3))
+    for h, joint in enumerate(joints):
+        p = joint.parent
+        if p < 0:
+            pos[:, h], glob[:, h] = trans[:, h], rots[:, h]
+        else:
+            pos[:, h] = pos[:, p] + np.einsum("tij,tj->ti", glob[:, p], trans[:, h])
+            glob[:, h] = glob[:, p] @ rots[:, h]
+    return pos, glob
+
+
+def _is_static_root(joints: Sequence[BVHJoint], channels: np.ndarray) -> bool:
+    """A ROOT whose channels never change and whose only child joint translates on its own."""
+    kids = [h for h, j in enumerate(joints) if j.parent == 0 and not j.end_site]
+    if len(kids) != 1 or not joints[kids[0]].has_position:
+        return False
+    n_root = len(joints[0].channels)
+    if n_root and np.ptp(channels[:, :n_root], axis=0).max() > 1e-9:
+        return False
+    start = sum(len(j.channels) for j in joints[: kids[0]])
+    child = channels[:, start : start + len(joints[kids[0]].channels)]
+    pos_cols = [k for k, c in enumerate(joints[kids[0]].channels) if c.endswith("position")]
+    return bool(np.ptp(child[:, pos_cols], axis=0).max() > 1e-6)
+
+
+def _unit_scale(path: Path, unit: str | float, world: np.ndarray) -> float:
+    """Metres per file unit; ``"auto"`` judges by the median over frames of the pose's bounding-box diagonal."""
+    if isinstance(unit, (int, float)) and not isinstance(unit, bool):
+        if not unit > 0:
+            raise ValueError(f"unit scale must be positive metres per file unit, got {unit}")
+        return float(unit)
+    if unit != "auto":
+        if unit not in UNITS:
+            raise ValueError(f"unit must be 'auto', {', '.join(map(repr, UNITS))} or a number, got {unit!r}")
+        return UNITS[unit]
+    size = float(np.median(np.linalg.norm(world.max(axis=1) - world.min(axis=1), axis=-1)))
+    if size < 10.0:  # a person is 1-2.5 m across: metres
+        return 1.0
+    if size < 700.0:  # 100-250 cm
+        return 0.01
+    return 0.001
+
+
+def _fps_from_frame_time(frame_time: float) -> float:
+    """1 / frame time, snapped to a whole rate when the file rounded it (0.0333333 s -> 30 fps)."""
+    fps = 1.0 / frame_time
+    return float(round(fps)) if abs(fps - round(fps)) < 1e-4 * fps else fps
+
+
+def _skeleton_from(joints: Sequence[BVHJoint], include: Sequence[int], world: np.ndarray, scale: float,
+                   up: str) -> Skeleton:
+    """The skeleton of the included joints: rest offsets from the OFFSETs (metres, Y up)."""
+    where = {h: k for k, h in enumerate(include)}
+    names = [joints[h].name for h in include]
+    parents, offsets = [], []
+    for h in include:
+        p = joints[h].parent
+        while p >= 0 and p not in where:  # a left-out static root: hang its child from nothing
+            p = joints[p].parent
+        parents.append(where[p] if p >= 0 else -1)
+        off = np.asarray(joints[h].offset, np.float64)
+        if up == "z":
+            off = _Z_UP_TO_Y_UP @ off
+        if p < 0 and joints[h].parent >= 0:  # new root: its rest position is where frame 0 puts it
+            off = world[0, h]
+        offsets.append(off * scale)
+    key = json.dumps([names, parents]).encode()
+    name = "bandai21" if tuple(names) == BANDAI_JOINTS else f"bvh-{hashlib.sha1(key).hexdigest()[:8]}"
+    return Skeleton(name, names, parents, np.array(offsets, np.float32), derive_parts(names, parents))
+
+
+# ---------------------------------------------------------------------------------------------- labels
+_BANDAI_NAME = re.compile(r"^dataset-\d+_(?P<content>.+)_(?P<style>[^_]+)_(?P<id>\d+)$")
+
+
+def bandai_labels(path: str | Path) -> dict[str, str]:
+    """``{"action", "style"}`` of a Bandai-Namco clip from its JSON and ``../cfg`` label lists, else from its
+    file name ``dataset-2_{content}_{style}_{id}.bvh``; ``{}`` for other files.
+
+    Raises:
+        FormatError: the JSON beside the file is unreadable or indexes outside the label lists.
+    """
+    path = Path(path)
+    side = path.with_suffix(".json")
+    cfg = path.parent.parent / "cfg"
+    if side.is_file() and (cfg / "content_label.txt").is_file() and (cfg / "style_label.txt").is_file():
+        try:
+            record = json.loads(side.read_text(encoding="utf-8"))
+            content, style = int(record["content"]), int(record["style"])
+        except (ValueError, KeyError, TypeError) as e:
+            raise FormatError(f"{side}: expected {{\"content\": i, \"style\": k}} ({e})") from None
+        contents, styles = _label_list(cfg / "content_label.txt"), _label_list(cfg / "style_label.txt")
+        if not (0 <= content < len(contents) and 0 <= style < len(styles)):
+            raise FormatError(f"{side}: content {content} / style {style} outside the {len(contents)} / "
+                              f"{len(styles)} labels of {cfg}")
+        return {"action": contents[content], "style": styles[style]}
+    m = _BANDAI_NAME.match(path.stem)
+    if m:
+        return {"action": m["content"], "style": m["style"]}
+    return {}
+
+
+@functools.lru_cache(maxsize=16)
+def _label_list(path: Path) -> tuple[str, ...]:
+    """Label names of a Bandai cfg file, ``dataset-2_walk`` -> ``walk``."""
+    lines = [line.strip() for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
+    return tuple(re.sub(r"^dataset-\d+_", "", line) for line in lines)
+
+
+# ============================================================================================== writing
+@dataclass
+class _OutJoint:
+    name: str
+    parent: int  # index into the layout
+    skel: int | None  # skeleton joint it writes, None for a zero End Site or a static root
+    channels: tuple[str, ...]
+    rest: np.ndarray  # (3,) rest offset, metres, Y up
+    end_site: bool = False
+    fixed: tuple[np.ndarray, np.ndarray] | None = None  # constant (position, rotation) of a static root
+    free: bool = False  # its bone stretches or it is the root: its translation is written, not fitted
+
+
+def write_bvh(motion: Motion, path: str | Path, rotation_order: str | None = None,
+              hierarchy: BVHHierarchy | None = None, unit: str | float = "cm",
+              translated_joints: Sequence[str] | None = None, precision: int = 6) -> Path:
+    """Write a motion as BVH, fitting a rotation to every joint so that forward kinematics reproduces the
+    positions.
+
+    The rest pose takes its bone directions from the skeleton's offsets (or the hierarchy's) and its bone
+    lengths from the motion's median bone lengths. Each joint's rotation, in its parent's frame, is the one that
+    best turns its rest child bones onto the observed ones: a least-squares fit (Kabsch) over two or more child
+    bones; for one, the shortest swing onto it, twisted about it only as far as the joints beyond zero-length
+    children ask (none: no twist), so twist stays small and continuous. A joint whose children all have zero
+    length (CMU's ``hips`` above its ``*_dup`` joints) is fitted to the joints beyond them; those children then
+    rotate on their own. Euler angles are unwrapped over time.
+
+    Args:
+        motion: the motion (metres, Y up).
+        path: the ``.bvh`` file to write.
+        rotation_order: Euler order of the rotation channels, e.g. ``"ZXY"`` (BVH's most common) or ``"XYZ"``;
+            default the hierarchy's per joint, else ``"ZXY"``.
+        hierarchy: a layout to reproduce (joint names must match the skeleton); default the one the motion was
+            read with (``motion.extras["bvh_hierarchy"]``), if any, else one JOINT per skeleton joint with three
+            rotation channels (plus position channels on the root and on joints in ``translated_joints``).
+        unit: units of the file: ``"cm"`` (default), ``"m"``, ``"mm"``, ``"inch"`` or metres per unit.
+        translated_joints: non-root joints whose translation is written rather than fitted; default those whose
+            bone length varies by more than half its median (or 5 cm), i.e. that are not bones.
+        precision: decimals of the written values.
+    Returns:
+        The path written.
+    """
+    path = Path(path)
+    if isinstance(unit, str) and unit not in UNITS:
+        raise ValueError(f"unit must be one of {', '.join(UNITS)} or a number, got {unit!r}")
+    scale = UNITS[unit] if isinstance(unit, str) else float(unit)
+    if not scale > 0:
+        raise ValueError(f"unit must be positive metres per file unit, got {unit}")
+    if rotation_order is not None:
+        rotation_order = rotation_order.upper()
+        if sorted(rotation_order) != ["X", "Y", "Z"]:
+            raise ValueError(f"rotation order must be a permutation of XYZ, e.g. ZXY, got {rotation_order!r}")
+    skeleton = motion.skeleton
+    pos = motion.positions.astype(np.float64)
+    lengths = np.median(skeleton.bone_lengths(pos), axis=0)
+    free = _free_joints(motion, lengths, translated_joints)
+    if hierarchy is None:
+        candidate = motion.extras.get("bvh_hierarchy")
+        if isinstance(candidate, BVHHierarchy) and candidate.joint_names == skeleton.joint_names:
+            hierarchy = candidate
+    elif hierarchy.joint_names != skeleton.joint_names:
+        raise ValueError(f"the hierarchy's joints {hierarchy.joint_names[:4]}... do not match skeleton "
+                         f"{skeleton.name!r} ({skeleton.joint_names[:4]}...)")
+    layout = (_layout_from_hierarchy(hierarchy, rotation_order) if hierarchy is not None
+              else _default_layout(skeleton, rotation_order or "ZXY", free))
+    for j in layout:  # rest bones: the layout's directions, the motion's median lengths
+        if j.skel is not None:
+            j.free = j.free or bool(free[j.skel])
+            if j.skel != skeleton.root:
+                j.rest = _rest_offset(j.rest, lengths[j.skel], pos[0, j.skel] - pos[0, skeleton.parents[j.skel]])
+    values = _fit_channels(layout, pos, scale)
+    _write_file(path, layout, values, motion.fps, scale, precision)
+    return path
+
+
+def _free_joints(motion: Motion, lengths: np.ndarray, translated: Sequence[str] | None) -> np.ndarray:
+    """(J,) True for the root and for joints whose translation is written rather than fitted."""
+    sk = motion.skeleton
+    if translated is not None:
+        free = np.zeros(sk.num_joints, bool)
+        free[[sk.index(n) for n in translated]] = True
+    else:
+        all_lengths = sk.bone_lengths(motion.positions.astype(np.float64))
+        stretch = all_lengths.max(axis=0) - all_lengths.min(axis=0)
+        free = stretch > np.maximum(0.05, 0.5 * lengths)
+    free[sk.root] = True
+    return free
+
+
+def _rest_offset(direction: np.ndarray, length: float, fallback: np.ndarray) -> np.ndarray:
+    """A rest offset along ``direction`` (else along frame 0's bone) with the given length."""
+    if length < 1e-9:
+        return np.zeros(3)
+    d = np.asarray(direction, np.float64)
+    if np.linalg.norm(d) < 1e-9:
+        d = fallback
+    n = np.linalg.norm(d)
+    return d / n * length if n > 1e-9 else np.array([0.0, length, 0.0])
+
+
+def _default_layout(skeleton: Skeleton, order: str, free: np.ndarray) -> list[_OutJoint]:
+    """One JOINT per skeleton joint (parents first); a zero End Site under every leaf."""
+    rot = tuple(f"{a}rotation" for a in order)
+    position = ("Xposition", "Yposition", "Zposition")
+    out: list[_OutJoint] = []
+    where: dict[int, int] = {}
+    for j in _preorder(skeleton):
+        p = skeleton.parents[j]
+        chans = position + rot if free[j] else rot
+        rest = np.zeros(3) if p < 0 else skeleton.offsets[j].astype(np.float64)
+        where[j] = len(out)
+        out.append(_OutJoint(skeleton.joint_names[j], where[p] if p >= 0 else -1, j, chans, rest))
+        if not skeleton.children(j):
+            out.append(_OutJoint(f"{skeleton.joint_names[j]}_end", where[j], None, (), np.zeros(3), True))
+    return out
+
+
+def _preorder(skeleton: Skeleton) -> list[int]:
+    """Depth-first order, children in index order: the order BVH nests joints in."""
+    order, stack = [], [skeleton.root]
+    while stack:
+        j = stack.pop()
+        order.append(j)
+        stack.extend(reversed(skeleton.children(j)))
+    return order
+
+
+def _layout_from_hierarchy(h: BVHHierarchy, order: str | None) -> list[_OutJoint]:
+    """The hierarchy's joints, channels and End Sites, with rest offsets turned into metres, Y up."""
+    skel_of = {hi: k for k, hi in enumerate(h.skeleton_joints)}
+    out: list[_OutJoint] = []
+    for hi, joint in enumerate(h.joints):
+        chans = joint.channels
+        if order is not None and joint.rotation_order:
+            if len(joint.rotation_order) != 3:
+                raise ValueError(f"joint {joint.name!r} has {len(joint.rotation_order)} rotation channels; "
+                                 "the writer needs 0 or 3")
+            chans = tuple(c for c in chans if c.endswith("position")) + tuple(f"{a}rotation" for a in order)
+        elif len(joint.rotation_order) not in (0, 3):
+            raise ValueError(f"joint {joint.name!r} has {len(joint.rotation_order)} rotation channels; "
+                             "the writer needs 0 or 3")
+        rest = h.to_y_up(joint.offset) * h.scale
+        fixed = None
+        if hi in h.fixed_channels:  # a static root: constant transform from its recorded channel values
+            vals = np.asarray(h.fixed_channels[hi], np.float64)[None, :]
+            t, r = _local_transforms([BVHJoint(joint.name, -1, joint.offset, joint.channels)], vals)
+            conv = _Z_UP_TO_Y_UP if h.up == "z" else np.eye(3)
+            fixed = (conv @ t[0, 0] * h.scale, conv @ r[0, 0] @ conv.T)
+        out.append(_OutJoint(joint.name, joint.parent, skel_of.get(hi), chans, rest, joint.end_site, fixed,
+                             free=fixed is not None))
+    return out
+
+
+def _fit_channels(layout: list[_OutJoint], pos: np.ndarray, scale: float) -> list[np.ndarray]:
+    """Channel values per layout joint, (T, len(channels)) in file units / degrees."""
+    T = pos.shape[0]
+    world_p = [np.zeros((T, 3))] * len(layout)
+    world_r = [np.broadcast_to(np.eye(3), (T, 3, 3))] * len(layout)
+    children: dict[int, list[int]] = {k: [] for k in range(len(layout))}
+    for k, j in enumerate(layout):
+        if j.parent >= 0:
+            children[j.parent].append(k)
+    for k, j in enumerate(layout):  # observed positions (or constant ones) of every joint that has them
+        if j.fixed is not None:
+            world_p[k] = np.broadcast_to(j.fixed[0], (T, 3))
+        elif j.skel is not None:
+            world_p[k] = pos[:, j.skel]
+
+    def rigid_children(k: int) -> list[int]:
+        return [c for c in children[k] if layout[c].skel is not None and not layout[c].free]
+
+    def beyond(c: int) -> list[int]:
+        """The first joints with a bone below a zero-length joint c (through chains of zero-length ones)."""
+        out = []
+        for g in rigid_children(c):
+            if np.linalg.norm(layout[g].rest) > 1e-9:
+                out.append(g)
+            elif not layout[g].end_site:
+                out.extend(beyond(g))
+        return out
+
+    def targets(k: int) -> tuple[list[int], list[int]]:
+        """Joints that pin down joint k's rotation: its children with a bone (direct), and the joints beyond
+        its zero-length children (indirect: those children rotate on their own, so they only hint)."""
+        direct, indirect = [], []
+        for c in rigid_children(k):
+            if np.linalg.norm(layout[c].rest) > 1e-9:
+                direct.append(c)
+            elif not layout[c].end_site:
+                indirect.extend(beyond(c))
+        return direct, indirect
+
+    values = []
+    for k, j in enumerate(layout):
+        p = j.parent
+        parent_r = world_r[p] if p >= 0 else np.broadcast_to(np.eye(3), (T, 3, 3))
+        parent_p = world_p[p] if p >= 0 else np.zeros((T, 3))
+        if j.end_site:
+            values.append(np.zeros((T, 0)))
+            continue
+        if j.fixed is not None:
+            local = np.broadcast_to(j.fixed[1], (T, 3, 3))
+        elif not any(c.endswith("rotation") for c in j.channels):
+            local = np.broadcast_to(np.eye(3), (T, 3, 3))
+        else:
+            direct, indirect = targets(k)
+
+            def vectors(js: list[int]) -> tuple[np.ndarray, np.ndarray]:
+                rest = np.array([layout[c].rest for c in js]).reshape(-1, 3)
+                seen = np.stack([world_p[c] - world_p[k] for c in js], axis=1) if js else np.zeros((T, 0, 3))
+                return rest, np.einsum("tji,tkj->tki", parent_r, seen)  # into the parent's frame
+
+            local = _fit_rotation(*vectors(direct), *vectors(indirect))
+        world_r[k] = parent_r @ local
+        if j.skel is None and j.fixed is None:
+            world_p[k] = parent_p + np.einsum("tij,j->ti", parent_r, j.rest)
+        translation = np.einsum("tji,tj->ti", parent_r, world_p[k] - parent_p) / scale
+        values.append(_channel_values(j.channels, translation, local))
+    return values
+
+
+def _fit_rotation(rest: np.ndarray, seen: np.ndarray, hint_rest: np.ndarray, hint_seen: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) rotations L with ``L @ rest[k] ~ seen[:, k]``.
+
+    Two or more independent directions: least squares (Kabsch). One: the shortest swing onto it, then the twist
+    about it that best aligns the hint vectors, if any (else no twist). None: the hints alone, likewise.
+
+    Args:
+        rest, hint_rest: (K, 3) rest vectors.
+        seen, hint_seen: (T, K, 3) observed vectors in the same (parent) frame.
+    """
+    T = seen.shape[0]
+    if len(rest) == 0:
+        if len(hint_rest) == 0:
+            return np.broadcast_to(np.eye(3), (T, 3, 3)).copy()
+        rest, seen, hint_rest, hint_seen = hint_rest, hint_seen, np.zeros((0, 3)), np.zeros((T, 0, 3))
+    if len(rest) > 1:
+        unit = rest / np.linalg.norm(rest, axis=1, keepdims=True)
+        if np.linalg.matrix_rank(unit, tol=1e-3) >= 2:
+            return _kabsch(rest, seen)
+    longest = int(np.argmax(np.linalg.norm(rest, axis=1)))
+    swing = _swing(rest[longest], seen[:, longest])
+    if len(hint_rest) == 0:
+        return swing
+    # Twist about the observed bone axis u that best turns the swung hint vectors onto the observed ones.
+    u = np.einsum("tij,j->ti", swing, rest[longest] / np.linalg.norm(rest[longest]))
+    turned = np.einsum("tij,kj->tki", swing, hint_rest)
+    a = turned - np.einsum("tki,ti->tk", turned, u)[..., None] * u[:, None]
+    b = hint_seen - np.einsum("tki,ti->tk", hint_seen, u)[..., None] * u[:, None]
+    sin = np.einsum("ti,tki->t", u, np.cross(a, b))
+    cos = np.einsum("tki,tki->t", a, b)
+    angle = np.where(np.hypot(sin, cos) > 1e-12, np.arctan2(sin, cos), 0.0)
+    return Rotation.from_rotvec(u * angle[:, None]).as_matrix() @ swing
+
+
+def _swing(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) shortest rotations taking direction ``a`` (3,) onto ``b`` (T, 3).
+
+    Where ``b`` is zero the previous frame's rotation is kept; where it is opposite to ``a`` the axis is carried
+    over from the previous frame, so that the twist stays continuous.
+    """
+    T = b.shape[0]
+    a = a / np.linalg.norm(a)
+    nb = np.linalg.norm(b, axis=1)
+    ok = nb > 1e-9
+    bu = np.where(ok[:, None], b / np.where(ok, nb, 1.0)[:, None], a)
+    axis = np.cross(a, bu)
+    s = np.linalg.norm(axis, axis=1)
+    c = bu @ a
+    angle = np.arctan2(s, c)
+    rotvec = np.where((s > 1e-9)[:, None], axis / np.maximum(s, 1e-12)[:, None] * angle[:, None], 0.0)
+    opposite = (s <= 1e-9) & (c < 0)
+    if opposite.any():  # 180 degrees: any axis normal to a works; keep the previous frame's
+        perp = np.cross(a, [1.0, 0.0, 0.0] if abs(a[0]) < 0.9 else [0.0, 1.0, 0.0])
+        prev = perp / np.linalg.norm(perp)
+        for t in range(T):
+            if opposite[t]:
+                rotvec[t] = prev * np.pi
+            elif s[t] > 1e-9:
+                prev = axis[t] / s[t]
+    out = Rotation.from_rotvec(rotvec).as_matrix()
+    if not ok.all():  # a collapsed bone says nothing: hold the last rotation that was pinned down
+        last = np.eye(3)
+        for t in range(T):
+            if ok[t]:
+                last = out[t]
+            else:
+                out[t] = last
+    return out
+
+
+def _kabsch(rest: np.ndarray, seen: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) least-squares rotations L minimising sum_k |L rest_k - seen_tk|^2, batched over frames.
+
+    scipy's ``Rotation.align_vectors`` solves the same problem one frame at a time; this is its batched form.
+    """
+    H = np.einsum("ki,tkj->tij", rest, seen)  # sum_k rest_k seen_k^T
+    U, _, Vt = np.linalg.svd(H)
+    d = np.sign(np.linalg.det(np.einsum("tji,tkj->tik", Vt, U)))  # det(V U^T)
+    D = np.broadcast_to(np.eye(3), H.shape).copy()
+    D[:, 2, 2] = np.where(d == 0, 1.0, d)
+    return np.einsum("tji,tjk,tlk->til", Vt, D, U)  # V D U^T
+
+
+def _channel_values(channels: Sequence[str], translation: np.ndarray, local: np.ndarray) -> np.ndarray:
+    """(T, C) values of a joint's channels from its (T, 3) translation and (T, 3, 3) local rotation."""
+    T = translation.shape[0]
+    order = "".join(c[0] for c in channels if c.endswith("rotation"))
+    angles = np.zeros((T, 0))
+    if order:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # gimbal lock: scipy picks one of the equivalent solutions
+            angles = Rotation.from_matrix(local).as_euler(order, degrees=True)
+        angles = np.unwrap(angles, period=360.0, axis=0)
+    out = np.zeros((T, len(channels)))
+    r = 0
+    for k, c in enumerate(channels):
+        if c.endswith("position"):
+            out[:, k] = translation[:, "XYZ".index(c[0])]
+        else:
+            out[:, k] = angles[:, r]
+            r += 1
+    return out
+
+
+def _write_file(path: Path, layout: list[_OutJoint], values: list[np.ndarray], fps: float, scale: float,
+                precision: int) -> None:
+    children: dict[int, list[int]] = {k: [] for k in range(len(layout))}
+    for k, j in enumerate(layout):
+        if j.parent >= 0:
+            children[j.parent].append(k)
+    fmt = f"{{:.{precision}f}}"
+    out: list[str] = ["HIERARCHY"]
+
+    def emit(k: int, depth: int) -> None:
+        j, pad = layout[k], "\t" * depth
+        offset = " ".join(fmt.format(v) for v in j.rest / scale)
+        if j.end_site:
+            out.extend([f"{pad}End Site", f"{pad}{{", f"{pad}\tOFFSET {offset}", f"{pad}}}"])
+            return
+        out.extend([f"{pad}{'ROOT' if j.parent < 0 else 'JOINT'} {j.name}", f"{pad}{{", f"{pad}\tOFFSET {offset}",
+                    f"{pad}\tCHANNELS {len(j.channels)} {' '.join(j.channels)}"])
+        for c in children[k]:
+            emit(c, depth + 1)
+        out.append(f"{pad}}}")
+
+    emit(0, 0)
+    table = np.concatenate(values, axis=1)
+    out += ["MOTION", f"Frames: {table.shape[0]}", f"Frame Time: {1.0 / fps:.10g}"]
+    table = np.where(np.abs(table) < 0.5 * 10.0 ** -precision, 0.0, table)  # no "-0.000000"
+    body = "\n".join(" ".join(fmt.format(v) for v in row) for row in table)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join(out) + "\n" + body + "\n", encoding="utf-8")

@@ -1,0 +1,83 @@
+"""The training losses of the two-branch CVAE, one function each, named as in DESIGN.md.
+
+All reductions are means, so loss weights do not depend on batch size, window or joint count.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+
+
+def gaussian_kl(mu_p: torch.Tensor, logvar_p: torch.Tensor, mu_q: torch.Tensor, logvar_q: torch.Tensor) -> torch.Tensor:
+    """Element-wise KL(P || Q) of diagonal Gaussians P = N(mu_p, exp(logvar_p)), Q = N(mu_q, exp(logvar_q)):
+    0.5 * (logvar_q - logvar_p + (exp(logvar_p) + (mu_p - mu_q)^2) / exp(logvar_q) - 1)."""
+    return 0.5 * (logvar_q - logvar_p + (logvar_p.exp() + (mu_p - mu_q) ** 2) / logvar_q.exp() - 1.0)
+
+
+def prior_width(visible_ratio: torch.Tensor) -> torch.Tensor:
+    """s_m = 1 / (1 + exp(8 (visible_ratio - 0.8))): the fixed prior of the reconstructive path narrows as more
+    of the series is given, so that z carries less when little is missing."""
+    return torch.sigmoid(-8.0 * (visible_ratio - 0.8))
+
+
+def kl_reconstructive(posterior: tuple[torch.Tensor, torch.Tensor], visible_ratio: torch.Tensor) -> torch.Tensor:
+    """KL(N(0, s_m^2) || q(z | missing part)), mean over elements; visible_ratio is (B,)."""
+    mu_q, logvar_q = posterior
+    s = prior_width(visible_ratio).clamp(min=1e-3).view(-1, *([1] * (mu_q.dim() - 1)))
+    logvar_s = (2 * torch.log(s)).expand_as(mu_q)
+    return gaussian_kl(torch.zeros_like(mu_q), logvar_s, mu_q, logvar_q).mean()
+
+
+def kl_generative(posterior: tuple[torch.Tensor, torch.Tensor], prior: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
+    """KL(stopgrad(q) || p(z | visible part)): the conditional prior learns to cover the posterior."""
+    mu_q, logvar_q = posterior
+    return gaussian_kl(mu_q.detach(), logvar_q.detach(), *prior).mean()
+
+
+def downsample(series: torch.Tensor, length: int) -> torch.Tensor:
+    """(B, C, T) -> (B, C, length) by averaging, the ground truth of the coarser output scales."""
+    return series if series.shape[-1] == length else F.adaptive_avg_pool1d(series, length)
+
+
+def appearance_loss(outputs: list[torch.Tensor], target: torch.Tensor, weight: torch.Tensor | None = None) -> torch.Tensor:
+    """Multi-scale L1: sum over output scales of the mean |output - down-sampled target|.
+
+    Args:
+        outputs: the decoder's (B, K, T_s) series.
+        target: (B, K, T) ground truth.
+        weight: optional (B, K, T) entry weights in [0, 1] (the channel mask for the generative path, so only
+            given entries count); averaged over the weighted entries.
+    """
+    total = target.new_zeros(())
+    for out in outputs:
+        t = downsample(target, out.shape[-1])
+        err = (out - t).abs()
+        if weight is None:
+            total = total + err.mean()
+        else:
+            w = downsample(weight, out.shape[-1])
+            total = total + (err * w).sum() / w.sum().clamp(min=1.0)
+    return total
+
+
+def lsgan_generator_loss(fake_scores: torch.Tensor) -> torch.Tensor:
+    """Least-squares GAN, generator side: mean (D(fake) - 1)^2."""
+    return ((fake_scores - 1.0) ** 2).mean()
+
+
+def lsgan_discriminator_loss(real_scores: torch.Tensor, fake_scores: torch.Tensor) -> torch.Tensor:
+    """Least-squares GAN, discriminator side: 0.5 * (mean (D(real) - 1)^2 + mean D(fake)^2)."""
+    return 0.5 * (((real_scores - 1.0) ** 2).mean() + (fake_scores ** 2).mean())
+
+
+def feature_matching_loss(fake_features: list[torch.Tensor], real_features: list[torch.Tensor]) -> torch.Tensor:
+    """Mean L1 between D_rec's intermediate activations on reconstructed and (detached) real series."""
+    return sum((f - r.detach()).abs().mean() for f, r in zip(fake_features, real_features)) / len(fake_features)
+
+
+def classifier_loss(logits: torch.Tensor, labels: torch.Tensor) -> torch.Tensor:
+    """Cross-entropy over windows with a known label (label -1 = unknown, ignored)."""
+    if (labels >= 0).sum() == 0:
+        return logits.new_zeros(())
+    return F.cross_entropy(logits, labels, ignore_index=-1)

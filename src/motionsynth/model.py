@@ -1,0 +1,358 @@
+"""The unified conditional VAE (Cai et al., ICCV 2021): a shared 1D-convolutional encoder, a conditional prior
+and a posterior over z, a decoder with four output scales, Action-Adaptive Modulation and attention, plus the
+discriminators and action classifier used only in training.
+
+Shapes: B batch, T frames (the window), K = 3J pose channels, Z latent channels. Pose series are (B, K, T) with
+channel ``3j + c`` holding coordinate c of joint j, values in (-1, 1) after the dataset's normalisation.
+Every conv and linear layer carries spectral normalisation and starts from an orthogonal initialisation.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+from torch.nn.utils.parametrizations import spectral_norm
+
+from motionsynth.config import ModelConfig
+
+LEAK = 0.1
+
+
+def sn_conv(cin: int, cout: int, kernel: int = 3) -> nn.Module:
+    conv = nn.Conv1d(cin, cout, kernel, padding=kernel // 2)
+    nn.init.orthogonal_(conv.weight)
+    nn.init.zeros_(conv.bias)
+    return spectral_norm(conv)
+
+
+def sn_linear(cin: int, cout: int) -> nn.Module:
+    lin = nn.Linear(cin, cout)
+    nn.init.orthogonal_(lin.weight)
+    nn.init.zeros_(lin.bias)
+    return spectral_norm(lin)
+
+
+def act(x: torch.Tensor) -> torch.Tensor:
+    return F.leaky_relu(x, LEAK)
+
+
+# ------------------------------------------------------------------------------------------------ blocks
+class StartBlock(nn.Module):
+    """First residual block of the encoder and discriminators (paper Fig. 2a): (B, cin, T) -> (B, cout, T)."""
+
+    def __init__(self, cin: int, cout: int):
+        super().__init__()
+        self.conv1, self.conv2, self.skip = sn_conv(cin, cout), sn_conv(cout, cout), sn_conv(cin, cout, 1)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.conv2(act(self.conv1(x))) + self.skip(x)
+
+
+class ResBlock(nn.Module):
+    """Pre-activation residual block (Fig. 2b), optionally halving T by average pooling ("ResBlock down")."""
+
+    def __init__(self, cin: int, cout: int, down: bool = False):
+        super().__init__()
+        self.conv1, self.conv2 = sn_conv(cin, cout), sn_conv(cout, cout)
+        self.skip = sn_conv(cin, cout, 1) if cin != cout else nn.Identity()
+        self.down = down
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        y = self.conv2(act(self.conv1(act(x)))) + self.skip(x)
+        return F.avg_pool1d(y, 2) if self.down else y
+
+
+class ActionAdaptiveModulation(nn.Module):
+    """AAM: instance-normalised features modulated as ``x * (1 + gamma) + beta`` (SPADE-style), with gamma and
+    beta from small convolutions over the condition map (one-hot labels repeated over time + time encoding).
+    With ``enabled=False`` it is plain instance normalisation (the "no AAM" ablation)."""
+
+    def __init__(self, channels: int, cond_channels: int, hidden: int = 64, enabled: bool = True):
+        super().__init__()
+        self.norm = nn.InstanceNorm1d(channels, affine=False)
+        self.enabled = enabled and cond_channels > 0
+        if self.enabled:
+            self.shared = sn_conv(cond_channels, hidden)
+            self.gamma, self.beta = sn_conv(hidden, channels), sn_conv(hidden, channels)
+
+    def forward(self, x: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
+        """x (B, C, t), cond (B, cond_channels, t) at the same t."""
+        x = self.norm(x)
+        if not self.enabled:
+            return x
+        h = act(self.shared(cond))
+        return x * (1 + self.gamma(h)) + self.beta(h)
+
+
+class UpBlock(nn.Module):
+    """Decoder residual block (Fig. 2c) with AAM: doubles T when ``up``; (B, cin, t) -> (B, cout, 2t)."""
+
+    def __init__(self, cin: int, cout: int, cond_channels: int, up: bool, use_aam: bool):
+        super().__init__()
+        self.up = up
+        self.norm1 = ActionAdaptiveModulation(cin, cond_channels, enabled=use_aam)
+        self.norm2 = ActionAdaptiveModulation(cout, cond_channels, enabled=use_aam)
+        self.conv1, self.conv2 = sn_conv(cin, cout), sn_conv(cout, cout)
+        self.skip = sn_conv(cin, cout, 1)
+
+    def forward(self, x: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
+        """cond is given at the output resolution."""
+        if self.up:
+            x = F.interpolate(x, scale_factor=2, mode="nearest")
+        h = self.conv1(act(self.norm1(x, cond)))
+        h = self.conv2(act(self.norm2(h, cond)))
+        return h + self.skip(x)
+
+
+class Attention(nn.Module):
+    """Multi-head dot-product attention over time with SN 1x1 convs (SA-GAN style), added to the input through
+    a learnable scale that starts at 0, so a fresh network behaves as if the block were absent.
+
+    Self-attention when ``context`` is None, else cross-attention: queries from x (B, C, t), keys and values from
+    context (B, C, t')."""
+
+    def __init__(self, channels: int, heads: int):
+        super().__init__()
+        if channels % heads:
+            raise ValueError(f"{channels} channels do not split into {heads} heads")
+        self.heads = heads
+        self.q, self.k, self.v = sn_conv(channels, channels, 1), sn_conv(channels, channels, 1), sn_conv(channels, channels, 1)
+        self.out = sn_conv(channels, channels, 1)
+        self.scale = nn.Parameter(torch.zeros(1))
+
+    def forward(self, x: torch.Tensor, context: torch.Tensor | None = None) -> torch.Tensor:
+        ctx = x if context is None else context
+        B, C, t = x.shape
+
+        def split(y: torch.Tensor) -> torch.Tensor:  # (B, C, n) -> (B, heads, n, C/heads)
+            return y.view(B, self.heads, C // self.heads, -1).transpose(2, 3)
+
+        attn = F.scaled_dot_product_attention(split(self.q(x)), split(self.k(ctx)), split(self.v(ctx)))
+        return x + self.scale * self.out(attn.transpose(2, 3).reshape(B, C, t))
+
+
+def time_encoding(length: int, channels: int, device: torch.device) -> torch.Tensor:
+    """(channels, length) sinusoidal encoding of the frame index, as in Transformers."""
+    pos = torch.arange(length, device=device, dtype=torch.float32)[None]
+    freq = torch.exp(torch.arange(0, channels, 2, device=device, dtype=torch.float32) * (-math.log(1000.0) / channels))
+    ang = freq[:, None] * pos
+    return torch.cat([torch.sin(ang), torch.cos(ang)], dim=0)[:channels]
+
+
+def one_hot(index: torch.Tensor | None, classes: int, batch: int, device: torch.device) -> torch.Tensor:
+    """(B, classes) one-hot; index -1 (or None) gives the zero vector = "no label"."""
+    if classes == 0:
+        return torch.zeros(batch, 0, device=device)
+    if index is None:
+        return torch.zeros(batch, classes, device=device)
+    valid = index >= 0
+    out = F.one_hot(index.clamp(min=0), classes).float()
+    return out * valid[:, None].float()
+
+
+# ------------------------------------------------------------------------------------------------ networks
+class Encoder(nn.Module):
+    """Shared encoder E: a (masked series, mask) pair -> features at T, T/2, T/4, T/8 and a diagonal Gaussian
+    over z of shape (B, Z, T/8). Used for both the visible part (conditional prior p) and the missing part
+    (posterior q); the two differ only in their head."""
+
+    def __init__(self, cfg: ModelConfig):
+        super().__init__()
+        K, J = 3 * cfg.num_joints, cfg.num_joints
+        c1, c2 = cfg.widths
+        self.start = StartBlock(K + J, c1)
+        self.down = nn.ModuleList([ResBlock(c1, c2, down=True), ResBlock(c2, c2, down=True), ResBlock(c2, c2, down=True)])
+        self.prior_head = nn.Sequential(ResBlock(c2, c2), nn.LeakyReLU(LEAK), sn_conv(c2, 2 * cfg.latent_channels))
+        self.posterior_head = nn.Sequential(ResBlock(c2, c2), nn.LeakyReLU(LEAK), sn_conv(c2, 2 * cfg.latent_channels))
+
+    def features(self, series: torch.Tensor, mask: torch.Tensor) -> list[torch.Tensor]:
+        """series (B, K, T), mask (B, J, T) -> [(B, C1, T), (B, C2, T/2), (B, C2, T/4), (B, C2, T/8)]."""
+        h = self.start(torch.cat([series, mask], dim=1))
+        feats = [h]
+        for block in self.down:
+            h = block(h)
+            feats.append(h)
+        return feats
+
+    @staticmethod
+    def gaussian(head: nn.Module, top: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        mu, logvar = head(top).chunk(2, dim=1)
+        return mu, logvar.clamp(-10.0, 10.0)
+
+
+class Decoder(nn.Module):
+    """Decoder G: z (B, Z, T/8) and the visible part's encoder features -> four tanh pose series at T/8, T/4,
+    T/2 and T, each fed into the next block. Labels and the time encoding modulate every block through AAM;
+    attention runs at T/8, T/4 and T/2. The visible features also join each scale additively (a U-Net skip),
+    which lets a small model keep the given frames sharp."""
+
+    def __init__(self, cfg: ModelConfig):
+        super().__init__()
+        K = 3 * cfg.num_joints
+        c1, c2 = cfg.widths
+        self.cfg = cfg
+        cond = cfg.num_actions + cfg.num_styles + cfg.time_channels
+        self.cond_channels = cond
+        self.inp = sn_conv(cfg.latent_channels, c2)
+        # (in channels, out channels, doubles T) for scales T/8, T/4, T/2, T; inputs carry the previous output.
+        specs = [(c2, c2, False), (c2 + K, c2, True), (c2 + K, c2, True), (c2 + K, c1, True)]
+        self.blocks = nn.ModuleList([UpBlock(i, o, cond, up, cfg.use_aam) for i, o, up in specs])
+        self.self_attn = nn.ModuleList([Attention(c2, cfg.attention_heads) for _ in range(3)]) if cfg.use_attention else None
+        self.cross_attn = nn.ModuleList([Attention(c2, cfg.attention_heads) for _ in range(3)]) if cfg.use_attention else None
+        self.to_pose = nn.ModuleList([sn_conv(o, K) for _, o, _ in specs])
+        # Residual models start exactly at their base (ReZero-style scales at 0), then learn away from it.
+        self.residual_scale = nn.Parameter(torch.zeros(len(specs))) if cfg.residual else None
+        # A light temporal smoothing of the last output (binomial [1, 2, 1] / 4), as the paper's decoder does.
+        self.register_buffer("smooth_kernel", torch.tensor([0.25, 0.5, 0.25]).repeat(K, 1, 1), persistent=False)
+
+    def condition(self, action: torch.Tensor | None, style: torch.Tensor | None, batch: int, length: int,
+                  device: torch.device) -> torch.Tensor:
+        """(B, cond_channels, T) condition map: one-hot action, one-hot style, time encoding."""
+        labels = torch.cat([one_hot(action, self.cfg.num_actions, batch, device),
+                            one_hot(style, self.cfg.num_styles, batch, device)], dim=1)
+        t_enc = time_encoding(length, self.cfg.time_channels, device)[None].expand(batch, -1, -1)
+        return torch.cat([labels[:, :, None].expand(-1, -1, length), t_enc], dim=1)
+
+    def forward(self, z: torch.Tensor, visible: list[torch.Tensor], cond: torch.Tensor,
+                base: torch.Tensor | None = None) -> list[torch.Tensor]:
+        """z (B, Z, T/8), visible = encoder features of the visible part, cond (B, Cc, T), optional base (B, K, T)
+        -> [(B, K, T/8), (B, K, T/4), (B, K, T/2), (B, K, T)]. With a base (the linear interpolation of the given
+        entries) each output is the down-sampled base plus a tanh residual."""
+        outputs: list[torch.Tensor] = []
+        h = self.inp(z)
+        for s, block in enumerate(self.blocks):  # s = 0..3 for T/8, T/4, T/2, T
+            if s > 0:
+                h = torch.cat([h, outputs[-1]], 1)  # the block upsamples both together
+            length = cond.shape[-1] >> (3 - s)
+            c = F.adaptive_avg_pool1d(cond, length)
+            h = block(h, c) + visible[3 - s]
+            if self.self_attn is not None and s < 3:
+                h = self.self_attn[s](h)
+                h = self.cross_attn[s](h, visible[3 - s])
+            pose = torch.tanh(self.to_pose[s](act(h)))
+            if base is not None:
+                pose = self.residual_scale[s] * pose + F.adaptive_avg_pool1d(base, length)
+            outputs.append(pose)
+        last = F.pad(outputs[-1], (1, 1), mode="replicate")
+        outputs[-1] = F.conv1d(last, self.smooth_kernel, groups=last.shape[1])
+        return outputs
+
+
+class CVAE(nn.Module):
+    """Encoder + decoder: the synthesis model. Training uses both paths; inference the prior path only."""
+
+    def __init__(self, cfg: ModelConfig):
+        super().__init__()
+        self.cfg = cfg
+        self.encoder = Encoder(cfg)
+        self.decoder = Decoder(cfg)
+
+    @staticmethod
+    def channel_mask(mask: torch.Tensor) -> torch.Tensor:
+        """(B, T, J) joint mask -> (B, 3J, T) channel mask."""
+        return mask.float().repeat_interleave(3, dim=2).transpose(1, 2)
+
+    def forward(self, series: torch.Tensor, mask: torch.Tensor, action: torch.Tensor | None = None,
+                style: torch.Tensor | None = None, two_branch: bool = True,
+                noise: tuple[torch.Tensor, torch.Tensor] | None = None,
+                base: torch.Tensor | None = None) -> dict[str, object]:
+        """Both training paths.
+
+        Args:
+            series: (B, K, T) normalised ground truth.
+            mask: (B, T, J) bool, True = given.
+            noise: optional (eps_posterior, eps_prior), each (B, Z, T/8), for reproducible sampling across
+                processes; drawn here when None.
+            base: optional (B, K, T) fill of the missing entries (linear interpolation of the given ones); with
+                ``cfg.residual`` it fills the encoder's input and the decoder predicts residuals from it.
+        Returns:
+            dict with ``gen`` and ``rec`` (lists of four (B, K, T_s) outputs; ``gen`` is absent for one branch),
+            ``prior`` and ``posterior`` ((mu, logvar) pairs of shape (B, Z, T/8)).
+        """
+        B, _, T = series.shape
+        m = self.channel_mask(mask)
+        mj = mask.float().transpose(1, 2)
+        base = base if self.cfg.residual else None
+        visible_in = series * m + (base * (1 - m) if base is not None else 0.0)
+        feats = self.encoder.features(torch.cat([visible_in, series * (1 - m)]), torch.cat([mj, 1 - mj]))
+        visible = [f[:B] for f in feats]
+        prior = self.encoder.gaussian(self.encoder.prior_head, feats[-1][:B])
+        posterior = self.encoder.gaussian(self.encoder.posterior_head, feats[-1][B:])
+        cond = self.decoder.condition(action, style, B, T, series.device)
+        out: dict[str, object] = {"prior": prior, "posterior": posterior}
+        eps_q, eps_p = noise if noise is not None else (torch.randn_like(prior[0]), torch.randn_like(prior[0]))
+        out["rec"] = self.decoder(reparameterise(*posterior, eps_q), visible, cond, base)
+        if two_branch:
+            out["gen"] = self.decoder(reparameterise(*prior, eps_p), visible, cond, base)
+        return out
+
+    @torch.no_grad()
+    def sample(self, series: torch.Tensor, mask: torch.Tensor, action: torch.Tensor | None = None,
+               style: torch.Tensor | None = None, generator: torch.Generator | None = None,
+               temperature: float = 1.0, base: torch.Tensor | None = None) -> torch.Tensor:
+        """Prior-path synthesis: (B, K, T) given series and (B, T, J) mask -> (B, K, T), given entries copied back."""
+        B, _, T = series.shape
+        m = self.channel_mask(mask)
+        base = base if self.cfg.residual else None
+        visible_in = series * m + (base * (1 - m) if base is not None else 0.0)
+        feats = self.encoder.features(visible_in, mask.float().transpose(1, 2))
+        mu, logvar = self.encoder.gaussian(self.encoder.prior_head, feats[-1])
+        eps = torch.randn(mu.shape, generator=generator, device=mu.device, dtype=mu.dtype)
+        z = mu + temperature * eps * torch.exp(0.5 * logvar)
+        out = self.decoder(z, feats, self.decoder.condition(action, style, B, T, series.device), base)[-1]
+        return m * series + (1 - m) * out
+
+
+def reparameterise(mu: torch.Tensor, logvar: torch.Tensor, eps: torch.Tensor) -> torch.Tensor:
+    return mu + eps * torch.exp(0.5 * logvar)
+
+
+class Discriminator(nn.Module):
+    """Scores temporal patches of a (B, K, T) series (concatenated with the one-hot labels over time): (B, T/8)
+    least-squares GAN scores. ``features`` returns the intermediate activations for feature matching."""
+
+    def __init__(self, cfg: ModelConfig):
+        super().__init__()
+        K, w = 3 * cfg.num_joints, cfg.disc_width
+        self.num_actions, self.num_styles = cfg.num_actions, cfg.num_styles
+        self.blocks = nn.ModuleList([StartBlock(K + cfg.num_actions + cfg.num_styles, w), ResBlock(w, 2 * w, down=True),
+                                     ResBlock(2 * w, 2 * w, down=True), ResBlock(2 * w, 2 * w, down=True)])
+        self.score = sn_conv(2 * w, 1)
+
+    def features(self, series: torch.Tensor, action: torch.Tensor | None = None,
+                 style: torch.Tensor | None = None) -> list[torch.Tensor]:
+        B, _, T = series.shape
+        labels = torch.cat([one_hot(action, self.num_actions, B, series.device),
+                            one_hot(style, self.num_styles, B, series.device)], 1)
+        h = torch.cat([series, labels[:, :, None].expand(-1, -1, T)], 1)
+        feats = []
+        for block in self.blocks:
+            h = block(h)
+            feats.append(h)
+        feats.append(self.score(act(h)).squeeze(1))
+        return feats
+
+    def forward(self, series: torch.Tensor, action: torch.Tensor | None = None,
+                style: torch.Tensor | None = None) -> torch.Tensor:
+        return self.features(series, action, style)[-1]
+
+
+class ActionClassifier(nn.Module):
+    """C: the discriminator backbone pooled over time -> (B, classes) logits; trained on real series."""
+
+    def __init__(self, cfg: ModelConfig, classes: int):
+        super().__init__()
+        K, w = 3 * cfg.num_joints, cfg.disc_width
+        self.blocks = nn.Sequential(StartBlock(K, w), ResBlock(w, 2 * w, down=True), ResBlock(2 * w, 2 * w, down=True),
+                                    ResBlock(2 * w, 2 * w, down=True))
+        self.head = sn_linear(2 * w, max(classes, 1))
+
+    def forward(self, series: torch.Tensor) -> torch.Tensor:
+        return self.head(act(self.blocks(series)).mean(dim=2))
+
+    def embed(self, series: torch.Tensor) -> torch.Tensor:
+        """(B, 2w) pooled features (used for FID-style metrics)."""
+        return act(self.blocks(series)).mean(dim=2)

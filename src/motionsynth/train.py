@@ -1,0 +1,409 @@
+"""Training the two-branch CVAE: data, the step, validation, checkpoints that resume exactly, and DDP.
+
+Reads top to bottom: ``prepare_data`` -> ``Trainer`` (networks, optimisers, ``train_step``, ``validate``,
+``save``/``resume``) -> ``train`` (the loop). Under ``torchrun`` every rank builds the same global batch from the
+same random stream and keeps its own slice of it, so N processes with batch B/N reproduce one process with
+batch B; gradients are averaged by DistributedDataParallel, and rank 0 alone writes checkpoints and logs.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import time
+from contextlib import nullcontext
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import torch.distributed as dist
+from torch.nn.parallel import DistributedDataParallel as DDP
+
+from motionsynth import checkpoint as ckpt
+from motionsynth import losses as L
+from motionsynth.config import Config
+from motionsynth.datasets import (DATASET_FPS, Normalizer, Representation, WindowDataset, collect_labels,
+                                  dataset_name, load_clips)
+from motionsynth.masks import MaskSampler
+from motionsynth.model import CVAE, ActionClassifier, Discriminator
+
+# Validation tasks: (name, mask spec, frames scored (None = every missing entry), baseline).
+# Frame counts are for the model's window; "predict" scores the 25 frames after 10 given ones.
+VALIDATION_TASKS = (
+    ("predict 10->25", "predict:10", slice(10, 35), "zero_velocity"),
+    ("inbetween gap 30", "inbetween:10:30", None, "linear_interpolation"),
+    ("keyframes every 8", "keyframes:8", None, "linear_interpolation"),
+    ("left_arm missing", "joints:left_arm", None, "linear_interpolation"),
+    ("random 50%", "random:0.5:seed=0", None, "linear_interpolation"),
+)
+
+
+# ------------------------------------------------------------------------------------------------ data
+@dataclass
+class Data:
+    train: WindowDataset
+    test: WindowDataset
+    representation: Representation
+    labels: dict[str, list[str]]
+
+
+def prepare_data(cfg: Config, data_root: str | Path | None = None, verbose: bool = True) -> Data:
+    """Load both splits at the model's frame rate and fit the normalisation on (rotated) training windows."""
+    t0 = time.time()
+    train_clips = load_clips(cfg.data, "train", data_root)
+    test_clips = load_clips(cfg.data, "test", data_root)
+    labels = collect_labels(train_clips)
+    train = WindowDataset(train_clips, cfg.fps, cfg.model.window, labels)
+    test = WindowDataset(test_clips, cfg.fps, cfg.model.window, labels, root=train.root)
+    windows, _ = train.sample(4096, np.random.default_rng(12345), rotate=cfg.train.rotate)
+    normalizer = Normalizer.fit(windows, train.root)
+    if verbose:
+        print(f"data {cfg.data}: {len(train)} train clips ({train.num_windows} windows), {len(test)} test clips "
+              f"({test.num_windows} windows) at {cfg.fps:g} fps, window {cfg.model.window}; labels "
+              f"{ {k: len(v) for k, v in labels.items()} }; skipped as too short: "
+              f"{len(train.skipped)} train, {len(test.skipped)} test ({time.time() - t0:.1f} s)")
+    return Data(train, test, Representation(normalizer, train.root), labels)
+
+
+def resolve_fps(cfg: Config) -> Config:
+    cfg.fps = DATASET_FPS.get(dataset_name(cfg.data), cfg.fps)
+    return cfg
+
+
+# ------------------------------------------------------------------------------------------------ distributed
+@dataclass
+class Dist:
+    rank: int = 0
+    world: int = 1
+    local_rank: int = 0
+
+    @property
+    def main(self) -> bool:
+        return self.rank == 0
+
+
+def init_distributed() -> Dist:
+    """Join the process group when launched by torchrun (NCCL on GPUs, gloo on CPUs)."""
+    if "WORLD_SIZE" not in os.environ or int(os.environ["WORLD_SIZE"]) <= 1:
+        return Dist()
+    backend = "nccl" if torch.cuda.is_available() else "gloo"
+    dist.init_process_group(backend)
+    d = Dist(dist.get_rank(), dist.get_world_size(), int(os.environ.get("LOCAL_RANK", 0)))
+    if torch.cuda.is_available():
+        torch.cuda.set_device(d.local_rank)
+    return d
+
+
+# ------------------------------------------------------------------------------------------------ trainer
+class Trainer:
+    """Networks, optimisers and random streams of one training run."""
+
+    def __init__(self, cfg: Config, data: Data, device: torch.device | str = "cpu", ddp: Dist | None = None):
+        self.cfg, self.data, self.device = cfg, data, torch.device(device)
+        self.ddp = ddp or Dist()
+        if cfg.train.batch_size % self.ddp.world:
+            raise ValueError(f"batch size {cfg.train.batch_size} does not split over {self.ddp.world} processes")
+        mc = cfg.model
+        mc.num_joints = data.train.skeleton.num_joints
+        mc.num_actions = len(data.labels.get("action", []))
+        mc.num_styles = len(data.labels.get("style", []))
+        torch.manual_seed(cfg.train.seed)  # identical initial weights on every rank
+        self.model = CVAE(mc).to(self.device)
+        self.adversarial = cfg.train.w_adversarial > 0
+        self.disc = Discriminator(mc).to(self.device) if self.adversarial else None
+        self.disc_rec = Discriminator(mc).to(self.device) if self.adversarial else None
+        self.classifier = ActionClassifier(mc, mc.num_actions).to(self.device) if mc.num_actions and self.adversarial else None
+        tc = cfg.train
+        self.opt_g = torch.optim.Adam(self.model.parameters(), lr=tc.lr, betas=tc.betas)
+        d_params = [p for m in (self.disc, self.disc_rec, self.classifier) if m is not None for p in m.parameters()]
+        self.opt_d = torch.optim.Adam(d_params, lr=tc.lr, betas=tc.betas) if d_params else None
+        self.step = 0
+        self.rng = np.random.default_rng(tc.seed)  # windows, masks, label dropout: the data position
+        self.noise = torch.Generator().manual_seed(tc.seed + 1)  # latent noise, global over ranks
+        self.masks = MaskSampler(rng=self.rng)
+        self.history: list[dict[str, float]] = []
+        if self.ddp.world > 1:
+            ids = [self.ddp.local_rank] if self.device.type == "cuda" else None
+            self.model_ddp = DDP(self.model, device_ids=ids)
+            self.d_ddp = [DDP(m, device_ids=ids) for m in (self.disc, self.disc_rec, self.classifier) if m is not None]
+        else:
+            self.model_ddp, self.d_ddp = self.model, [m for m in (self.disc, self.disc_rec, self.classifier) if m is not None]
+
+    # -------------------------------------------------------------------------------- batches
+    def encode(self, positions: np.ndarray, mask: np.ndarray, keep_missing: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
+        series, base = self.data.representation.encode(positions, mask, keep_missing)
+        return torch.from_numpy(series).to(self.device), torch.from_numpy(base).to(self.device)
+
+    def next_batch(self) -> dict[str, Any]:
+        """This rank's slice of the next global batch (same stream on every rank)."""
+        tc, B = self.cfg.train, self.cfg.train.batch_size
+        positions, labels = self.data.train.sample(B, self.rng, rotate=tc.rotate)
+        mask, _tasks = self.masks.sample_batch(B, self.cfg.model.window, self.data.train.skeleton)
+        drop = self.rng.random(B) < tc.label_dropout
+        z_shape = (B, self.cfg.model.latent_channels, self.cfg.model.window // 8)
+        eps = (torch.randn(z_shape, generator=self.noise), torch.randn(z_shape, generator=self.noise))
+        per = B // self.ddp.world
+        sl = slice(self.ddp.rank * per, (self.ddp.rank + 1) * per)
+
+        def lab(k: str, dropped: bool) -> torch.Tensor | None:
+            if k not in labels:
+                return None
+            v = labels[k][sl].copy()
+            if dropped:
+                v[drop[sl]] = -1
+            return torch.from_numpy(v).to(self.device)
+
+        series, base = self.encode(positions[sl], mask[sl], keep_missing=True)
+        return {
+            "series": series, "base": base,
+            "mask": torch.from_numpy(mask[sl]).to(self.device),
+            "action": lab("action", True), "style": lab("style", True), "true_action": lab("action", False),
+            "noise": (eps[0][sl].to(self.device), eps[1][sl].to(self.device)),
+        }
+
+    # -------------------------------------------------------------------------------- one step
+    def train_step(self, batch: dict[str, Any]) -> dict[str, float]:
+        tc = self.cfg.train
+        self.model.train()
+        x, mask = batch["series"], batch["mask"]
+        m = CVAE.channel_mask(mask)
+        autocast = (torch.autocast("cuda", dtype=torch.bfloat16) if tc.bf16 and self.device.type == "cuda"
+                    else nullcontext())
+        with autocast:
+            out = self.model_ddp(x, mask, batch["action"], batch["style"], two_branch=tc.two_branch,
+                                 noise=batch["noise"], base=batch["base"])
+            visible_ratio = mask.float().mean(dim=(1, 2))
+            logs: dict[str, torch.Tensor] = {}
+            logs["app_rec"] = L.appearance_loss(out["rec"], x)
+            logs["kl_rec"] = L.kl_reconstructive(out["posterior"], visible_ratio)
+            if tc.two_branch:
+                logs["app_gen"] = L.appearance_loss(out["gen"], x, weight=m)
+                logs["kl_gen"] = L.kl_generative(out["posterior"], out["prior"])
+                fake = m * x + (1 - m) * out["gen"][-1]
+            else:  # one-branch CVAE: z from the posterior only, the prior pulled towards it
+                logs["kl_gen"] = L.gaussian_kl(*out["posterior"], *out["prior"]).mean()
+                fake = m * x + (1 - m) * out["rec"][-1]
+            total = tc.w_appearance * (logs["app_rec"] + logs.get("app_gen", 0.0)) + tc.w_kl * (
+                logs["kl_rec"] + logs["kl_gen"])
+            if self.adversarial:
+                act, sty = batch["action"], batch["style"]
+                logs["adv"] = L.lsgan_generator_loss(self.disc(fake, act, sty))
+                logs["fm"] = L.feature_matching_loss(self.disc_rec.features(out["rec"][-1], act, sty),
+                                                     self.disc_rec.features(x, act, sty))
+                total = total + tc.w_adversarial * logs["adv"] + tc.w_feature_matching * logs["fm"]
+                if self.classifier is not None:
+                    logs["cls_g"] = L.classifier_loss(self.classifier(fake), batch["action"])
+                    total = total + tc.w_classifier * logs["cls_g"]
+        self.opt_g.zero_grad(set_to_none=True)
+        total.backward()
+        torch.nn.utils.clip_grad_norm_(self.model.parameters(), tc.grad_clip)
+        self.opt_g.step()
+
+        if self.adversarial:
+            with autocast:
+                act, sty = batch["action"], batch["style"]
+                disc, disc_rec = self.d_ddp[0], self.d_ddp[1]
+                rec = m * x + (1 - m) * out["rec"][-1]
+                logs["d"] = L.lsgan_discriminator_loss(disc(x, act, sty), disc(fake.detach(), act, sty))
+                logs["d_rec"] = L.lsgan_discriminator_loss(disc_rec(x, act, sty), disc_rec(rec.detach(), act, sty))
+                d_total = logs["d"] + logs["d_rec"]
+                if self.classifier is not None:
+                    logs["cls_real"] = L.classifier_loss(self.d_ddp[2](x), batch["true_action"])
+                    d_total = d_total + logs["cls_real"]
+            self.opt_d.zero_grad(set_to_none=True)
+            d_total.backward()
+            self.opt_d.step()
+        self.step += 1
+        logs["total"] = total
+        values = torch.stack([v.detach().float() for v in logs.values()])
+        if self.ddp.world > 1:
+            dist.all_reduce(values)
+            values /= self.ddp.world
+        return {k: float(v) for k, v in zip(logs, values)}
+
+    # -------------------------------------------------------------------------------- validation
+    @torch.no_grad()
+    def validate(self, max_windows: int | None = None) -> dict[str, dict[str, float]]:
+        """MPJPE (mm) on the missing entries of fixed test windows, for every task of VALIDATION_TASKS, next to
+        its baseline on the same windows and masks. The model's figure is the first of one sample per window
+        (seeded), i.e. what a user gets with ``samples=1, seed=0``."""
+        from motionsynth import baselines
+        from motionsynth.masks import parse_mask
+
+        self.model.eval()
+        n = max_windows or self.cfg.train.val_windows
+        windows, _ = self.data.test.sliding_windows(stride=self.cfg.model.window // 2)
+        pick = np.linspace(0, len(windows) - 1, min(n, len(windows))).round().astype(int)
+        windows = windows[pick]
+        skel = self.data.test.skeleton
+        results = {}
+        gen = torch.Generator(device=self.device).manual_seed(0)
+        for name, spec, frames, baseline in VALIDATION_TASKS:
+            mask = np.stack([parse_mask(spec, self.cfg.model.window, skel) for _ in windows])
+            pred = []
+            for i in range(0, len(windows), 64):
+                w, mk = windows[i : i + 64], mask[i : i + 64]
+                series, base = self.encode(w, mk)
+                out = self.model.sample(series, torch.from_numpy(mk).to(self.device), generator=gen, base=base)
+                pred.append(self.data.representation.decode(out.cpu().numpy(), w, mk))
+            pred = np.concatenate(pred)
+            base = getattr(baselines, baseline)(windows, mask)
+            score = ~mask
+            if frames is not None:
+                keep = np.zeros_like(score)
+                keep[:, frames] = True
+                score = score & keep
+            err = lambda p: float(np.linalg.norm(p - windows, axis=-1)[score].mean() * 1000.0)
+            results[name] = {"model_mm": err(pred), f"{baseline}_mm": err(base), "windows": len(windows)}
+        self.model.train()
+        return results
+
+    # -------------------------------------------------------------------------------- checkpoints
+    def record(self) -> dict[str, Any]:
+        return {
+            "config": self.cfg.to_dict(),
+            "skeleton": self.data.train.skeleton.to_dict(),
+            "representation": self.data.representation.to_dict(),
+            "labels": self.data.labels,
+            "fps": self.cfg.fps,
+            "window": self.cfg.model.window,
+            "step": self.step,
+            "code_revision": ckpt.code_revision(),
+            "data": self.cfg.data,
+        }
+
+    def train_tensors(self) -> dict[str, torch.Tensor]:
+        t: dict[str, torch.Tensor] = {}
+        for name, mod in (("disc", self.disc), ("disc_rec", self.disc_rec), ("classifier", self.classifier)):
+            if mod is not None:
+                t.update({f"{name}.{k}": v for k, v in mod.state_dict().items()})
+        for name, opt in (("opt_g", self.opt_g), ("opt_d", self.opt_d)):
+            if opt is None:
+                continue
+            for pid, state in opt.state_dict()["state"].items():
+                for k, v in state.items():
+                    t[f"{name}.{pid}.{k}"] = v if torch.is_tensor(v) else torch.tensor(v)
+        t["rng.torch"] = torch.get_rng_state()
+        t["rng.noise"] = self.noise.get_state()
+        return t
+
+    def save(self, run_dir: str | Path, extra: dict[str, Any] | None = None) -> Path:
+        run_dir = Path(run_dir)
+        record = self.record()
+        record["rng_numpy"] = self.rng.bit_generator.state
+        record["history_tail"] = self.history[-1:] if self.history else []
+        if extra:
+            record.update(extra)
+        name = f"step-{self.step:07d}"
+        ckpt.save_checkpoint(run_dir / name, {f"model.{k}": v for k, v in self.model.state_dict().items()},
+                             record, self.train_tensors())
+        ckpt.write_latest(run_dir, name)
+        ckpt.prune(run_dir, self.cfg.train.keep_checkpoints)
+        return run_dir / name
+
+    def resume(self, path: str | Path) -> None:
+        folder = ckpt.resolve(path)
+        record = ckpt.load_record(folder)
+        saved = record["skeleton"]
+        skel = self.data.train.skeleton
+        if saved["joint_names"] != list(skel.joint_names) or saved["parents"] != list(skel.parents):
+            raise ckpt.CheckpointError(f"{folder} was trained on skeleton {saved['name']!r}, not {skel.name!r}")
+        model_t = ckpt.load_tensors(folder)
+        ckpt.load_state(self.model, model_t, "model", str(folder))
+        train_t = ckpt.load_tensors(folder, ckpt.TRAIN_FILE)
+        for name, mod in (("disc", self.disc), ("disc_rec", self.disc_rec), ("classifier", self.classifier)):
+            if mod is not None:
+                ckpt.load_state(mod, train_t, name, str(folder))
+        for name, opt in (("opt_g", self.opt_g), ("opt_d", self.opt_d)):
+            if opt is None:
+                continue
+            sd = opt.state_dict()
+            state: dict[int, dict[str, torch.Tensor]] = {}
+            for k, v in train_t.items():
+                if k.startswith(name + "."):
+                    _, pid, key = k.split(".", 2)
+                    state.setdefault(int(pid), {})[key] = v
+            sd["state"] = state
+            opt.load_state_dict(sd)
+        torch.set_rng_state(train_t["rng.torch"])
+        self.noise.set_state(train_t["rng.noise"])
+        self.rng.bit_generator.state = record["rng_numpy"]
+        self.step = int(record["step"])
+
+
+# ------------------------------------------------------------------------------------------------ the loop
+def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None, resume: bool = False,
+          device: str | None = None, progress: bool = True) -> Trainer:
+    """Train until ``cfg.train.steps``; checkpoint every ``checkpoint_every`` steps and at the end."""
+    from tqdm import tqdm
+
+    ddp = init_distributed()
+    device = device or (f"cuda:{ddp.local_rank}" if torch.cuda.is_available() else "cpu")
+    run_dir = Path(run_dir)
+    cfg = resolve_fps(cfg)
+    if resume and (run_dir / "latest").is_file():
+        saved = ckpt.load_record(run_dir)
+        steps = cfg.train.steps
+        cfg = Config.from_dict(saved["config"])
+        cfg.train.steps = steps  # --steps may extend a finished run
+    data = prepare_data(cfg, data_root, verbose=ddp.main)
+    trainer = Trainer(cfg, data, device, ddp)
+    if resume and (run_dir / "latest").is_file():
+        trainer.resume(run_dir)
+        if ddp.main:
+            print(f"resumed {run_dir} at step {trainer.step}")
+    elif resume and ddp.main:
+        print(f"nothing to resume in {run_dir}; starting afresh")
+    writer = None
+    if ddp.main:
+        run_dir.mkdir(parents=True, exist_ok=True)
+        (run_dir / "config.json").write_text(json.dumps(cfg.to_dict(), indent=1))
+        from torch.utils.tensorboard import SummaryWriter
+
+        writer = SummaryWriter(str(run_dir / "tb"))
+    tc = cfg.train
+    bar = tqdm(total=tc.steps, initial=trainer.step, disable=not (progress and ddp.main), dynamic_ncols=True)
+    log_file = open(run_dir / "log.jsonl", "a") if ddp.main else None
+    t_last, steps_last = time.time(), trainer.step
+    try:
+        while trainer.step < tc.steps:
+            logs = trainer.train_step(trainer.next_batch())
+            if ddp.main:
+                bar.update(1)
+                if trainer.step % tc.log_every == 0 or trainer.step == 1:
+                    dt = (time.time() - t_last) / max(trainer.step - steps_last, 1)
+                    t_last, steps_last = time.time(), trainer.step
+                    entry = {"step": trainer.step, "time": time.time(), "sec_per_step": dt, **logs}
+                    trainer.history.append(entry)
+                    log_file.write(json.dumps(entry) + "\n")
+                    log_file.flush()
+                    for k, v in logs.items():
+                        writer.add_scalar(f"train/{k}", v, trainer.step)
+                    bar.set_postfix(total=f"{logs['total']:.3f}", rec=f"{logs['app_rec']:.3f}",
+                                    gen=f"{logs.get('app_gen', 0):.3f}", kl=f"{logs['kl_gen']:.3f}")
+                val = None
+                if trainer.step % tc.val_every == 0 or trainer.step == tc.steps:
+                    val = trainer.validate()
+                    for task, r in val.items():
+                        for k, v in r.items():
+                            if k.endswith("_mm"):
+                                writer.add_scalar(f"val/{task}/{k}", v, trainer.step)
+                    log_file.write(json.dumps({"step": trainer.step, "validation": val}) + "\n")
+                    log_file.flush()
+                    bar.write(f"step {trainer.step} validation (mm on missing entries): " + "; ".join(
+                        f"{t}: model {r['model_mm']:.1f} vs {[v for k, v in r.items() if k.endswith('_mm') and k != 'model_mm'][0]:.1f}"
+                        for t, r in val.items()))
+                if trainer.step % tc.checkpoint_every == 0 or trainer.step == tc.steps:
+                    trainer.save(run_dir, {"validation": val} if val else None)
+    finally:
+        bar.close()
+        if log_file:
+            log_file.close()
+        if writer:
+            writer.close()
+        if ddp.world > 1:
+            dist.destroy_process_group()
+    return trainer

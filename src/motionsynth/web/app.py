@@ -1,0 +1,507 @@
+"""The local web editor: a FastAPI app that serves the page in ``static/`` and a JSON API.
+
+    from motionsynth.synthesize import load
+    from motionsynth.web import create_app
+    app = create_app(load("model.safetensors"), data_root="../shared/data")   # then: uvicorn.run(app)
+
+Motions live in memory under short random ids (uploads, demo clips, synthesised samples; the newest
+``Limits.max_motions`` are kept). Files are only ever written inside one folder made with
+``tempfile.mkdtemp`` (uploads while they are parsed, downloads while they are written), which is removed when
+the app shuts down. Every client error is a 4xx answer whose ``detail`` names the field at fault.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import re
+import shutil
+import tempfile
+import threading
+import uuid
+import weakref
+from collections import OrderedDict
+from contextlib import asynccontextmanager
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from fastapi import FastAPI, HTTPException, Query, Request
+from fastapi.encoders import jsonable_encoder
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
+from starlette.concurrency import run_in_threadpool
+
+from motionsynth.motion import Motion
+from motionsynth.web import schemas
+from motionsynth.web.demos import DemoEntry, find_demo_clips
+from motionsynth.web.jobs import Job, JobManager
+from motionsynth.web.uploads import (UploadError, check_npy_header, check_npz_size, discard, receive_upload)
+
+log = logging.getLogger("motionsynth.web")
+STATIC_DIR = Path(__file__).parent / "static"
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What one request may ask of the server."""
+
+    max_upload_bytes: int = 20 * 2**20
+    max_frames: int = 20_000
+    max_samples: int = 16
+    max_unpacked_bytes: int = 256 * 2**20  # an .npz/.npy may not unpack to more than this
+    max_motions: int = 256  # motions kept in memory; the oldest are dropped first
+    max_jobs: int = 64
+
+
+@dataclass
+class StoredMotion:
+    id: str
+    name: str
+    origin: Literal["upload", "demo", "sample"]
+    motion: Motion
+    job_id: str | None = None
+    mask: np.ndarray | None = None  # (T, J) bool for samples: the mask they were completed from
+
+    def info(self) -> schemas.MotionInfo:
+        m = self.motion
+        return schemas.MotionInfo(id=self.id, name=self.name, origin=self.origin, frames=m.num_frames, fps=m.fps,
+                                  joints=m.num_joints, skeleton=m.skeleton.name, labels=m.labels, format=m.format,
+                                  job_id=self.job_id)
+
+
+class MotionStore:
+    """Thread-safe id -> motion map that keeps the newest ``capacity`` entries."""
+
+    def __init__(self, capacity: int):
+        self.capacity = capacity
+        self._items: OrderedDict[str, StoredMotion] = OrderedDict()
+        self._lock = threading.Lock()
+
+    def add(self, name: str, origin: str, motion: Motion, job_id: str | None = None,
+            mask: np.ndarray | None = None) -> StoredMotion:
+        item = StoredMotion(uuid.uuid4().hex[:12], name, origin, motion, job_id, mask)  # type: ignore[arg-type]
+        with self._lock:
+            self._items[item.id] = item
+            while len(self._items) > self.capacity:
+                self._items.popitem(last=False)
+        return item
+
+    def get(self, motion_id: str) -> StoredMotion:
+        with self._lock:
+            item = self._items.get(motion_id)
+        if item is None:
+            raise HTTPException(404, f"motion_id: no motion {motion_id!r} (the server keeps the newest "
+                                     f"{self.capacity}; upload or open it again)")
+        return item
+
+    def remove(self, motion_id: str) -> None:
+        with self._lock:
+            if self._items.pop(motion_id, None) is None:
+                raise HTTPException(404, f"motion_id: no motion {motion_id!r}")
+
+    def list(self) -> list[StoredMotion]:
+        with self._lock:
+            return list(self._items.values())
+
+
+# ---------------------------------------------------------------------------------------------- helpers
+def mask_to_rows(mask: np.ndarray) -> list[str]:
+    """(T, J) bool -> one '0'/'1' string per frame."""
+    table = np.where(np.asarray(mask, bool), ord("1"), ord("0")).astype(np.uint8)
+    return [row.tobytes().decode("ascii") for row in table]
+
+
+def _positions_json(positions: np.ndarray) -> str:
+    # 0.1 mm is far below what a viewer shows and keeps a long clip's JSON a third of full precision.
+    return json.dumps(np.round(positions.astype(np.float64), 4).tolist())
+
+
+def _skeleton_info(motion: Motion) -> schemas.SkeletonInfo:
+    s = motion.skeleton
+    return schemas.SkeletonInfo(name=s.name, joint_names=list(s.joint_names), parents=list(s.parents),
+                                parts={k: list(v) for k, v in s.parts.items()})
+
+
+def _safe_filename(name: str, suffix: str) -> str:
+    """A download name from a motion's display name: ``walk.bvh sample 2`` -> ``walk_sample_2.bvh``."""
+    name = re.sub(r"\.(bvh|npz|npy|txt)\b", "", name, flags=re.IGNORECASE)
+    stem = re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("._") or "motion"
+    return f"{stem[:80]}{suffix}"
+
+
+def _user_errors() -> tuple[type[Exception], ...]:
+    from motionsynth.errors import USER_ERRORS
+
+    return USER_ERRORS
+
+
+def _load_motion_file(path: Path, limits: Limits, display: str) -> Motion:
+    """Read an uploaded file with `motionsynth.formats.load`; any failure becomes an `UploadError`."""
+    from motionsynth import formats
+
+    if path.suffix == ".npz":
+        check_npz_size(path, limits.max_unpacked_bytes, display)
+    elif path.suffix == ".npy":
+        check_npy_header(path, limits.max_unpacked_bytes, display)
+    try:
+        motion = formats.load(path)
+    except MemoryError:
+        raise UploadError(413, f"file: {display} describes more data than the server can hold") from None
+    except _user_errors() as e:
+        raise UploadError(400, f"file: cannot read {display}: {_without_path(str(e), path, display)}") from None
+    except Exception as e:  # any reader failure on hostile bytes is the file's fault, not the server's
+        log.info("reader failed on %s: %r", display, e)
+        raise UploadError(400, f"file: cannot read {display}: {type(e).__name__}: "
+                               f"{_without_path(str(e), path, display)}") from None
+    if not isinstance(motion, Motion):
+        raise UploadError(400, f"file: {display} did not hold a motion")
+    if motion.num_frames > limits.max_frames:
+        raise UploadError(413, f"file: {display} has {motion.num_frames} frames, more than the limit of "
+                               f"{limits.max_frames}")
+    if motion.num_frames < 1:
+        raise UploadError(400, f"file: {display} has no frames")
+    return motion
+
+
+def _without_path(message: str, path: Path, display: str) -> str:
+    """A reader's message with the server's temporary path replaced by the client's file name (once)."""
+    message = message.replace(str(path), display)
+    return message[len(display) + 2:] if message.startswith(display + ": ") else message
+
+
+def _validation_message(errors: list[dict[str, Any]]) -> str:
+    parts = []
+    for err in errors[:5]:
+        loc = [str(x) for x in err.get("loc", ()) if x not in ("body", "query", "path")]
+        # Drop pydantic's union branch names ("str", "list[list[bool]]") from the location.
+        loc = [x for x in loc if not re.fullmatch(r"[a-z]+\[.*\]|str|int|bool|float", x)]
+        parts.append(f"{'.'.join(loc) or 'request'}: {err.get('msg', 'invalid')}")
+    return "; ".join(parts)
+
+
+# ---------------------------------------------------------------------------------------------- the app
+def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None = None,
+               limits: Limits = Limits(), temp_parent: str | os.PathLike | None = None) -> FastAPI:
+    """The editor's app.
+
+    Args:
+        synthesizer: an object with ``complete(motion, mask, action=, style=, samples=, seed=)``,
+            ``generate(action, style=, frames=, samples=, seed=)``, ``actions``, ``styles``, ``skeleton`` and
+            ``fps`` (as `motionsynth.synthesize.load` returns); None serves a viewer that cannot synthesise.
+        data_root: folder with the datasets whose test clips are offered as demos (default:
+            ``$MOTIONSYNTH_DATA``; no demos when neither is set).
+        limits: sizes and counts a request may ask for.
+        temp_parent: where to make the server's temporary folder (default: the system's).
+    """
+    from motionsynth import __version__
+
+    root = _resolve_data_root(data_root)
+    demos: dict[str, DemoEntry] = {d.id: d for d in find_demo_clips(root)}
+    workdir = Path(tempfile.mkdtemp(prefix="motionsynth-web-", dir=temp_parent))
+    store = MotionStore(limits.max_motions)
+
+    def store_job_results(job: Job) -> None:
+        base = job.motion_id and _name_of(store, job.motion_id) or (job.action or "motion")
+        for k, m in enumerate(job.results):
+            item = store.add(f"{base} sample {k + 1}", "sample", m, job_id=job.id, mask=job.mask)
+            job.result_ids.append(item.id)
+
+    jobs = JobManager(synthesizer, store_job_results, limits.max_jobs) if synthesizer is not None else None
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI):
+        yield
+        if jobs is not None:
+            await run_in_threadpool(jobs.shutdown)
+        shutil.rmtree(workdir, ignore_errors=True)
+
+    app = FastAPI(title="motionsynth editor", version=__version__, lifespan=lifespan,
+                  description="Upload or pick a motion, mask what to synthesise, draw K samples, download BVH/npz.")
+    app.state.workdir = workdir
+    app.state.store = store
+    app.state.jobs = jobs
+    app.state.limits = limits
+    # If the app is dropped without a shutdown (a test that never started it), the folder still goes.
+    weakref.finalize(app, shutil.rmtree, workdir, True)
+
+    @app.exception_handler(RequestValidationError)
+    async def validation_error(request: Request, exc: RequestValidationError) -> JSONResponse:
+        return JSONResponse(status_code=422, content={"detail": _validation_message(exc.errors()),
+                                                      "errors": jsonable_encoder(exc.errors(), exclude={"input"})})
+
+    err = {"model": schemas.ErrorResponse}
+
+    # ------------------------------------------------------------------ page
+    @app.get("/", include_in_schema=False)
+    def index() -> FileResponse:
+        return FileResponse(STATIC_DIR / "index.html", headers={"Cache-Control": "no-cache"})
+
+    app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")
+
+    # ------------------------------------------------------------------ info
+    @app.get("/api/info", response_model=schemas.ServerInfo, tags=["info"])
+    def info() -> schemas.ServerInfo:
+        return schemas.ServerInfo(version=__version__, synthesizer=_synth_info(synthesizer), demos=len(demos),
+                                  limits=schemas.LimitsInfo(max_upload_bytes=limits.max_upload_bytes,
+                                                            max_frames=limits.max_frames,
+                                                            max_samples=limits.max_samples))
+
+    @app.get("/api/demos", response_model=list[schemas.DemoClip], tags=["motions"])
+    def list_demos() -> list[schemas.DemoClip]:
+        return [schemas.DemoClip(id=d.id, name=d.name, dataset=d.dataset, labels=d.labels) for d in demos.values()]
+
+    @app.post("/api/demos/open", response_model=schemas.MotionInfo, status_code=201, tags=["motions"],
+              responses={404: err, 500: err})
+    async def open_demo(body: schemas.OpenDemoRequest) -> schemas.MotionInfo:
+        entry = demos.get(body.demo_id)
+        if entry is None:
+            raise HTTPException(404, f"demo_id: no demo clip {body.demo_id!r}; GET /api/demos lists them")
+        motion = await run_in_threadpool(_load_demo, entry)
+        return store.add(entry.name, "demo", motion).info()
+
+    # ------------------------------------------------------------------ motions
+    @app.post("/api/motions", response_model=schemas.MotionInfo, status_code=201, tags=["motions"],
+              responses={400: err, 413: err, 415: err, 422: err},
+              openapi_extra={"requestBody": {"required": True, "content": {"multipart/form-data": {"schema": {
+                  "type": "object", "required": ["file"], "properties": {
+                      "file": {"type": "string", "format": "binary",
+                               "description": ".bvh, .npz, .npy or CMU/H3.6M exp-map .txt"},
+                      "action": {"type": "string", "description": "action label to attach"},
+                      "style": {"type": "string", "description": "style label to attach"}}}}}}})
+    async def upload_motion(request: Request) -> schemas.MotionInfo:
+        """Upload a motion file as multipart/form-data (part ``file``); it is parsed with
+        `motionsynth.formats.load` and kept in memory."""
+        declared = request.headers.get("content-length")
+        if declared and declared.isdigit() and int(declared) > limits.max_upload_bytes + 64 * 1024:
+            raise HTTPException(413, f"file: upload of {int(declared)} bytes is larger than the limit of "
+                                     f"{limits.max_upload_bytes} bytes")
+        try:
+            upload = await receive_upload(request.stream(), request.headers.get("content-type", ""), workdir,
+                                          limits.max_upload_bytes)
+        except UploadError as e:
+            raise HTTPException(e.status, e.message) from None
+        try:
+            if upload.size == 0:
+                raise UploadError(400, f"file: {upload.filename} is empty")
+            motion = await run_in_threadpool(_load_motion_file, upload.path, limits, upload.filename)
+        except UploadError as e:
+            raise HTTPException(e.status, e.message) from None
+        finally:
+            discard(upload)
+        labels = dict(motion.labels)
+        if labels.get("action") == upload.path.parent.name:  # CMU's reader takes the action from the folder
+            labels.pop("action")
+        for key in ("action", "style"):
+            value = upload.fields.get(key, "").strip()
+            if value:
+                labels[key] = value[:100]
+        motion = replace(motion, labels=labels, source=upload.filename)
+        return store.add(upload.filename, "upload", motion).info()
+
+    @app.get("/api/motions", response_model=list[schemas.MotionInfo], tags=["motions"])
+    def list_motions() -> list[schemas.MotionInfo]:
+        return [item.info() for item in store.list()]
+
+    @app.get("/api/motions/{motion_id}", response_model=schemas.MotionFrames, tags=["motions"],
+             responses={404: err})
+    def motion_frames(motion_id: str) -> Response:
+        """A motion's frames: positions (T, J, 3) in metres, Y up, with its skeleton and rate."""
+        item = store.get(motion_id)
+        head = item.info().model_dump()
+        head["skeleton_info"] = _skeleton_info(item.motion).model_dump()
+        head["mask"] = mask_to_rows(item.mask) if item.mask is not None else None
+        # The positions are spliced in as text: validating 10^6 floats through pydantic buys nothing.
+        body = json.dumps(head)[:-1] + ', "positions": ' + _positions_json(item.motion.positions) + "}"
+        return Response(body, media_type="application/json")
+
+    @app.delete("/api/motions/{motion_id}", status_code=204, tags=["motions"], responses={404: err})
+    def delete_motion(motion_id: str) -> Response:
+        store.remove(motion_id)
+        return Response(status_code=204)
+
+    @app.get("/api/motions/{motion_id}/download", tags=["motions"], responses={
+        404: err, 200: {"content": {"application/octet-stream": {}}, "description": "the motion file"}})
+    async def download(motion_id: str, format: Literal["bvh", "npz"] = Query("bvh")) -> Response:
+        """The motion as BVH (`motionsynth.formats.bvh.write_bvh`) or npz (`motionsynth.formats.save`)."""
+        item = store.get(motion_id)
+        data = await run_in_threadpool(_write_motion, item.motion, format, workdir, item.mask)
+        filename = _safe_filename(item.name, f".{format}")
+        media = "text/plain; charset=utf-8" if format == "bvh" else "application/octet-stream"
+        return Response(data, media_type=media,
+                        headers={"Content-Disposition": f'attachment; filename="{filename}"'})
+
+    # ------------------------------------------------------------------ masks
+    @app.post("/api/masks", response_model=schemas.MaskResponse, tags=["synthesis"], responses={404: err, 422: err})
+    def make_mask(body: schemas.MaskRequest) -> schemas.MaskResponse:
+        """Turn a mask text (``predict:25``, ``inbetween:10:30``, ``joints:left_arm@30-90``, ...) into the
+        (T, J) mask of a motion, for the page to show and edit."""
+        item = store.get(body.motion_id)
+        mask = _parse_spec(body.spec, item.motion, body.seed)
+        return schemas.MaskResponse(spec=body.spec, frames=mask.shape[0], joints=mask.shape[1],
+                                    mask=mask_to_rows(mask), given_fraction=float(mask.mean()))
+
+    # ------------------------------------------------------------------ jobs
+    @app.post("/api/jobs", response_model=schemas.JobStatus, status_code=202, tags=["synthesis"],
+              responses={404: err, 422: err, 503: err})
+    def create_job(body: schemas.JobRequest) -> schemas.JobStatus:
+        """Start synthesising ``samples`` motions: completing ``motion_id`` under ``mask``, or, without a
+        motion, generating ``frames`` frames of ``action``. Poll GET /api/jobs/{id}."""
+        if jobs is None:
+            raise HTTPException(503, "synthesizer: this server has no model loaded; start it with "
+                                     "`motionsynth serve --checkpoint FILE`")
+        if body.samples > limits.max_samples:
+            raise HTTPException(422, f"samples: at most {limits.max_samples} per job, got {body.samples}")
+        action = _check_label("action", body.action, getattr(synthesizer, "actions", ()))
+        style = _check_label("style", body.style, getattr(synthesizer, "styles", ()))
+        if body.motion_id is None:
+            if body.mask is not None:
+                raise HTTPException(422, "mask: a mask needs a motion_id to apply to")
+            if action is None and getattr(synthesizer, "actions", ()):
+                raise HTTPException(422, "action: generating without a motion needs an action label")
+            frames = body.frames or int(getattr(synthesizer, "window", None) or 120)
+            if frames > limits.max_frames:
+                raise HTTPException(422, f"frames: at most {limits.max_frames}, got {frames}")
+            job = Job("generate", body.samples, action=action, style=style, seed=body.seed, frames=frames)
+        else:
+            item = store.get(body.motion_id)
+            if body.mask is None:
+                raise HTTPException(422, "mask: give a mask text (e.g. 'inbetween:10:30') or a (T, J) array")
+            if body.frames is not None:
+                raise HTTPException(422, "frames: only for generation; a completion keeps the motion's length")
+            mask = (_parse_spec(body.mask, item.motion, body.seed) if isinstance(body.mask, str)
+                    else _mask_array(body.mask, item.motion))
+            job = Job("complete", body.samples, motion=item.motion, motion_id=item.id, mask=mask, action=action,
+                      style=style, seed=body.seed)
+        return _job_status(jobs.submit(job), store)
+
+    @app.get("/api/jobs", response_model=list[schemas.JobStatus], tags=["synthesis"])
+    def list_jobs() -> list[schemas.JobStatus]:
+        return [_job_status(j, store, with_mask=False) for j in (jobs.list() if jobs else [])]
+
+    @app.get("/api/jobs/{job_id}", response_model=schemas.JobStatus, tags=["synthesis"], responses={404: err})
+    def job_status(job_id: str) -> schemas.JobStatus:
+        return _job_status(_get_job(jobs, job_id), store)
+
+    @app.delete("/api/jobs/{job_id}", response_model=schemas.JobStatus, tags=["synthesis"], responses={404: err})
+    def cancel_job(job_id: str) -> schemas.JobStatus:
+        """Ask a job to stop; it does between samples (or between windows, for synthesizers that report them)."""
+        _get_job(jobs, job_id)
+        return _job_status(jobs.cancel(job_id), store)  # type: ignore[union-attr, arg-type]
+
+    return app
+
+
+# ---------------------------------------------------------------------------------------------- handlers' helpers
+def _resolve_data_root(explicit: str | os.PathLike | None) -> Path | None:
+    from motionsynth.paths import DataRootError, data_root
+
+    try:
+        return data_root(explicit)
+    except DataRootError:
+        if explicit not in (None, ""):
+            raise
+        return None
+
+
+def _synth_info(synthesizer: Any) -> schemas.SynthesizerInfo:
+    if synthesizer is None:
+        return schemas.SynthesizerInfo(available=False, message="no model loaded: viewing and export only")
+    skeleton = getattr(synthesizer, "skeleton", None)
+    window = getattr(synthesizer, "window", None)
+    return schemas.SynthesizerInfo(available=True, actions=list(getattr(synthesizer, "actions", ()) or ()),
+                                   styles=list(getattr(synthesizer, "styles", ()) or ()),
+                                   skeleton=getattr(skeleton, "name", None), fps=getattr(synthesizer, "fps", None),
+                                   window=int(window) if window else None)
+
+
+def _name_of(store: MotionStore, motion_id: str) -> str | None:
+    try:
+        return store.get(motion_id).name
+    except HTTPException:
+        return None
+
+
+def _load_demo(entry: DemoEntry) -> Motion:
+    from motionsynth import formats
+
+    try:
+        motion = formats.load(entry.path)
+    except Exception as e:
+        raise HTTPException(500, f"demo_id: could not read {entry.id}: {e}") from None
+    return replace(motion, labels={**entry.labels, **motion.labels}, source=entry.path.name)
+
+
+def _write_motion(motion: Motion, fmt: str, workdir: Path, mask: np.ndarray | None = None) -> bytes:
+    from motionsynth import formats
+
+    path = workdir / f"download-{uuid.uuid4().hex}.{fmt}"
+    try:
+        if fmt == "bvh":
+            from motionsynth.formats.bvh import write_bvh
+
+            write_bvh(motion, path)
+        else:  # a sample's npz keeps the mask it was completed from ("mask", True = given)
+            fits = mask is not None and mask.shape == motion.positions.shape[:2]
+            formats.save(motion, path, **({"mask": mask} if fits else {}))
+        return path.read_bytes()
+    except Exception as e:
+        raise HTTPException(500, f"format: could not write {fmt}: {type(e).__name__}: {e}") from None
+    finally:
+        path.unlink(missing_ok=True)
+
+
+def _parse_spec(spec: str, motion: Motion, seed: int | None = None) -> np.ndarray:
+    from motionsynth.masks import parse_mask
+
+    try:
+        mask = parse_mask(spec, motion.num_frames, motion.skeleton, rng=seed)
+    except Exception as e:  # the mask module's errors name what is wrong with the text and the clip length
+        raise HTTPException(422, f"mask: {e}") from None
+    return np.asarray(mask, bool)
+
+
+def _mask_array(rows: list[list[bool]], motion: Motion) -> np.ndarray:
+    T, J = motion.num_frames, motion.num_joints
+    if len(rows) != T:
+        raise HTTPException(422, f"mask: {len(rows)} rows for a motion of {T} frames")
+    bad = next((t for t, row in enumerate(rows) if len(row) != J), None)
+    if bad is not None:
+        raise HTTPException(422, f"mask: row {bad} has {len(rows[bad])} values for {J} joints")
+    return np.array(rows, dtype=bool).reshape(T, J)
+
+
+def _check_label(field_name: str, value: str | None, known: Any) -> str | None:
+    if value is None or value == "":
+        return None
+    known = list(known or ())
+    if known and value not in known:
+        raise HTTPException(422, f"{field_name}: unknown {field_name} {value!r}; the model knows "
+                                 f"{', '.join(known)}")
+    if not known:
+        raise HTTPException(422, f"{field_name}: the model takes no {field_name} labels")
+    return value
+
+
+def _get_job(jobs: JobManager | None, job_id: str) -> Job:
+    job = jobs.get(job_id) if jobs is not None else None
+    if job is None:
+        raise HTTPException(404, f"job_id: no job {job_id!r}")
+    return job
+
+
+def _job_status(job: Job, store: MotionStore, with_mask: bool = True) -> schemas.JobStatus:
+    samples = []
+    if job.state == "done":
+        for motion_id in job.result_ids:
+            try:
+                samples.append(store.get(motion_id).info())
+            except HTTPException:
+                pass  # dropped from memory since
+    return schemas.JobStatus(id=job.id, state=job.state, task=job.task, progress=job.progress, done=job.done,
+                             total=job.samples, message=job.message, error=job.error, motion_id=job.motion_id,
+                             samples=samples,
+                             mask=mask_to_rows(job.mask) if with_mask and job.mask is not None else None)

@@ -1,0 +1,125 @@
+"""The JSON shapes of the editor's API (they appear in ``/openapi.json``).
+
+Masks travel as one string per frame with one character per joint, ``"1"`` = given and ``"0"`` = to
+synthesise: a (T, J) boolean array in about T * J bytes of JSON instead of five times that.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+JobState = Literal["queued", "running", "done", "failed", "cancelled"]
+
+
+class _Strict(BaseModel):
+    # Unknown fields are refused, so a typo ("sample": 3) is an error rather than silently ignored.
+    model_config = ConfigDict(extra="forbid")
+
+
+class SkeletonInfo(BaseModel):
+    name: str
+    joint_names: list[str]
+    parents: list[int] = Field(description="parent index per joint, -1 for the root")
+    parts: dict[str, list[int]] = Field(description="body part -> joint indices (left_arm, torso, ...)")
+
+
+class LimitsInfo(BaseModel):
+    max_upload_bytes: int
+    max_frames: int
+    max_samples: int
+
+
+class SynthesizerInfo(BaseModel):
+    available: bool
+    actions: list[str] = []
+    styles: list[str] = []
+    skeleton: str | None = Field(None, description="name of the skeleton the model was trained on")
+    fps: float | None = None
+    window: int | None = Field(None, description="frames the model synthesises at once")
+    message: str | None = Field(None, description="why no synthesizer is loaded, when it is not")
+
+
+class ServerInfo(BaseModel):
+    version: str
+    synthesizer: SynthesizerInfo
+    limits: LimitsInfo
+    demos: int = Field(description="number of demo clips found under the data root")
+
+
+class MotionInfo(BaseModel):
+    id: str
+    name: str = Field(description="file name or a description such as 'sample 2 of walking_1'")
+    origin: Literal["upload", "demo", "sample"]
+    frames: int
+    fps: float
+    joints: int
+    skeleton: str
+    labels: dict[str, str] = {}
+    format: str | None = None
+    job_id: str | None = Field(None, description="the job that synthesised it, for samples")
+
+
+class MotionFrames(MotionInfo):
+    skeleton_info: SkeletonInfo
+    positions: list[list[list[float]]] = Field(description="(T, J, 3) joint positions, metres, Y up")
+    mask: list[str] | None = Field(None, description="for samples: the mask they were made from, one string "
+                                                     "per frame, '1' = given, '0' = synthesised")
+
+
+class DemoClip(BaseModel):
+    id: str = Field(description="pass it to POST /api/demos/open")
+    name: str
+    dataset: str
+    labels: dict[str, str] = {}
+
+
+class OpenDemoRequest(_Strict):
+    demo_id: str = Field(max_length=300)
+
+
+class MaskRequest(_Strict):
+    motion_id: str = Field(max_length=64)
+    spec: str = Field(max_length=2000, description="mask text, e.g. 'predict:25', 'inbetween:10:30', "
+                                                   "'keyframes:16', 'joints:left_arm@30-90', 'random:0.5'")
+    seed: int | None = Field(None, ge=0, lt=2**32, description="for random masks")
+
+
+class MaskResponse(BaseModel):
+    spec: str
+    frames: int
+    joints: int
+    mask: list[str]
+    given_fraction: float
+
+
+class JobRequest(_Strict):
+    motion_id: str | None = Field(None, max_length=64,
+                                  description="the motion to complete; leave out to generate from the action")
+    mask: str | list[list[bool]] | None = Field(
+        None, description="mask text (see POST /api/masks) or an explicit (T, J) array, true = given; "
+                          "required with motion_id")
+    action: str | None = Field(None, max_length=100)
+    style: str | None = Field(None, max_length=100)
+    samples: int = Field(1, ge=1, description="how many alternatives to draw (at most the server's max_samples)")
+    seed: int | None = Field(None, ge=0, lt=2**32)
+    frames: int | None = Field(None, ge=1, description="length of a generated motion (generation only)")
+
+
+class JobStatus(BaseModel):
+    id: str
+    state: JobState
+    task: Literal["complete", "generate"]
+    progress: float = Field(description="0..1")
+    done: int = Field(description="samples finished")
+    total: int = Field(description="samples asked for")
+    message: str = ""
+    error: str | None = None
+    motion_id: str | None = None
+    samples: list[MotionInfo] = []
+    mask: list[str] | None = Field(None, description="the mask used, '1' = given (complete jobs)")
+
+
+class ErrorResponse(BaseModel):
+    detail: str

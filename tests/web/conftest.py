@@ -1,0 +1,113 @@
+"""Test doubles and fixtures for the web editor's tests.
+
+`LinearInterpolationSynthesizer` is a TEST DOUBLE with the interface of `motionsynth.synthesize.load()`'s
+synthesizer (``complete``, ``generate``, ``actions``, ``styles``, ``skeleton``, ``fps``, ``window``): it fills
+missing entries by linear interpolation in time (`motionsynth.baselines.linear_interpolation`) plus a small,
+seeded, smooth wobble per sample, so that K samples differ and move. It is never used outside the tests; the
+real server uses `motionsynth.synthesize.load(checkpoint)`.
+"""
+
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from motionsynth.baselines import linear_interpolation
+from motionsynth.formats import CMU_SKELETON
+from motionsynth.motion import Motion
+
+BANDAI_CLIP = "bandai_namco_2/data/dataset-2_walk_normal_007.bvh"
+CMU_CLIP = "cmu_mocap/test/walking/walking_1.txt"
+
+
+class LinearInterpolationSynthesizer:
+    """TEST DOUBLE: linear interpolation of the missing entries plus a seeded wobble of up to 4 cm."""
+
+    actions = ("walk", "run", "wave-both-hands")
+    styles = ("normal", "elderly")
+    fps = 30.0
+    window = 48
+    wobble_m = 0.04
+
+    def __init__(self, skeleton=CMU_SKELETON):
+        self.skeleton = skeleton
+        self.calls: list[dict] = []
+
+    def _wobble(self, shape: tuple[int, int], rng: np.random.Generator) -> np.ndarray:
+        T, J = shape
+        t = np.arange(T)[:, None, None] / self.fps
+        freq = rng.uniform(0.4, 1.2, size=(1, J, 3))
+        phase = rng.uniform(0, 2 * np.pi, size=(1, J, 3))
+        return self.wobble_m * np.sin(2 * np.pi * freq * t + phase)
+
+    def complete(self, motion: Motion, mask: np.ndarray, action=None, style=None, samples: int = 1, seed=None):
+        mask = np.asarray(mask, bool)
+        self.calls.append({"task": "complete", "frames": motion.num_frames, "samples": samples, "seed": seed,
+                           "action": action, "style": style, "missing": int((~mask).sum())})
+        if mask.any():
+            filled = linear_interpolation(motion.positions, mask)
+        else:  # nothing given: a rest pose standing where the clip starts
+            filled = np.broadcast_to(motion.skeleton.rest_positions(), motion.positions.shape)
+        rng = np.random.default_rng(seed)
+        out = []
+        for _ in range(samples):
+            pos = np.where(mask[..., None], motion.positions, filled + self._wobble(mask.shape, rng))
+            out.append(motion.with_positions(pos.astype(np.float32)))
+        return out
+
+    def generate(self, action, style=None, frames: int = 48, samples: int = 1, seed=None):
+        self.calls.append({"task": "generate", "frames": frames, "samples": samples, "seed": seed,
+                           "action": action, "style": style})
+        rng = np.random.default_rng(seed)
+        rest = self.skeleton.rest_positions()[None]
+        rest = rest - [0.0, rest[..., 1].min(), 0.0]  # feet on the floor
+        out = []
+        for _ in range(samples):
+            pos = rest + self._wobble((frames, self.skeleton.num_joints), rng)
+            out.append(Motion(pos.astype(np.float32), self.skeleton, self.fps,
+                              labels={"action": action} | ({"style": style} if style else {})))
+        return out
+
+
+class GatedSynthesizer(LinearInterpolationSynthesizer):
+    """TEST DOUBLE that draws one sample only each time ``gate`` is released, to test progress and cancel."""
+
+    def __init__(self):
+        super().__init__()
+        self.gate = threading.Semaphore(0)
+        self.started = threading.Event()
+
+    def complete(self, motion, mask, action=None, style=None, samples=1, seed=None):
+        self.started.set()
+        if not self.gate.acquire(timeout=10):
+            raise TimeoutError("the test never released the gate")
+        return super().complete(motion, mask, action, style, samples, seed)
+
+
+class FailingSynthesizer(LinearInterpolationSynthesizer):
+    """TEST DOUBLE whose completion always raises, as a model refusing a skeleton would."""
+
+    def complete(self, *args, **kwargs):
+        raise ValueError("skeleton 'bandai22' does not match the model's 'cmu38'")
+
+
+@pytest.fixture
+def double():
+    return LinearInterpolationSynthesizer()
+
+
+@pytest.fixture
+def gated_double():
+    return GatedSynthesizer()
+
+
+@pytest.fixture
+def failing_double():
+    return FailingSynthesizer()
+
+
+def repo_root() -> Path:
+    return Path(__file__).resolve().parents[2]
