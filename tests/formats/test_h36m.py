@@ -106,3 +106,14 @@ def test_load_detects_99_columns_and_refuses_short_rows(tmp_path):
     bad.write_text(path.read_text() + ",".join(["0"] * 98) + "\n")
     with pytest.raises(FormatError, match=r"bad\.txt: line 3 has 98 values"):
         read_h36m(bad)
+
+
+@pytest.mark.parametrize("value, message", [("abc", "a non-number 'abc'"), ("nan", "NaN or infinite"),
+                                            ("inf", "NaN or infinite")])
+def test_bad_values_are_named_by_line(tmp_path, value, message):
+    rows = [",".join(["0.0"] * 99)] * 3
+    rows[2] = ",".join(["0.0"] * 50 + [value] + ["0.0"] * 48)
+    path = tmp_path / "walking_1.txt"
+    path.write_text("\n\n".join(rows) + "\n")  # blank lines between frames are allowed
+    with pytest.raises(FormatError, match=rf"walking_1\.txt: line 5 holds {message}"):
+        read_h36m(path)

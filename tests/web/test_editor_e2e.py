@@ -166,7 +166,7 @@ def _save_screenshot(page, path: str, timeline_box: dict) -> None:
     page.click("#reframe")
     page.wait_for_timeout(600)
     image = Image.open(io.BytesIO(page.screenshot())).convert("RGB")
-    image = image.quantize(colors=96, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    image = image.quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     image.save(path, optimize=True)
 
@@ -182,8 +182,9 @@ def _check_download(path: Path, data_root: Path, clip: str) -> None:
 def test_editor_workflow_with_a_test_double(browser, data_root, double, tmp_path):
     # The synthesizer here is the TEST DOUBLE of tests/web/conftest.py (linear interpolation plus a wobble).
     app = create_app(double, data_root=data_root)
-    with running_server(app) as url:
-        path, summary = drive_editor(browser, url, BANDAI_CLIP, tmp_path)
+    with running_server(app) as url:  # (the real-model test below overwrites the screenshot when it runs)
+        path, summary = drive_editor(browser, url, BANDAI_CLIP, tmp_path,
+                                     screenshot=os.environ.get("MOTIONSYNTH_EDITOR_SCREENSHOT"))
     _check_download(path, data_root, BANDAI_CLIP)
     assert [c["samples"] for c in double.calls] == [1, 1, 1] and summary["chosen"] == 1
 

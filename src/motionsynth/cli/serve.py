@@ -27,15 +27,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run_serve(args: argparse.Namespace) -> int:
-    import uvicorn
-
-    from motionsynth.synthesize import load
-    from motionsynth.web import Limits, create_app
-
     if not 0 < args.port < 65536:
         raise CLIError(f"--port must be in 1..65535, got {args.port}")
     if min(args.max_upload_mb, args.max_frames, args.max_samples) <= 0:
         raise CLIError("--max-upload-mb, --max-frames and --max-samples must be positive")
+    import uvicorn
+
+    from motionsynth.web import Limits, create_app
+
+    try:
+        from motionsynth.synthesize import load
+    except ImportError as e:
+        raise CLIError(f"the synthesizer cannot be imported ({e})") from None
     if not _is_loopback(args.host):
         print(f"warning: serving on {args.host}: anyone who can reach this address can use the editor "
               "(it has no login)", file=sys.stderr)

@@ -47,7 +47,7 @@ def detect_format(path: str | Path) -> str:
         return "bvh"
     if suffix in (".npz", ".npy"):
         return suffix[1:]
-    if suffix in (".txt", ".csv"):
+    if suffix == ".txt":
         with open(path, "r", encoding="utf-8", errors="replace") as f:
             for lineno, line in enumerate(f, start=1):
                 if line.strip():

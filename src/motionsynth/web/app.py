@@ -35,6 +35,7 @@ from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 from starlette.concurrency import run_in_threadpool
 
+from motionsynth.errors import USER_ERRORS
 from motionsynth.motion import Motion
 from motionsynth.web import schemas
 from motionsynth.web.demos import DemoEntry, find_demo_clips
@@ -53,7 +54,8 @@ class Limits:
     max_frames: int = 20_000
     max_samples: int = 16
     max_unpacked_bytes: int = 256 * 2**20  # an .npz/.npy may not unpack to more than this
-    max_motions: int = 256  # motions kept in memory; the oldest are dropped first
+    max_motions: int = 256  # motions kept in memory; the oldest are dropped first ...
+    max_motion_bytes: int = 2 * 2**30  # ... also once their positions take more than this
     max_jobs: int = 64
 
 
@@ -74,11 +76,13 @@ class StoredMotion:
 
 
 class MotionStore:
-    """Thread-safe id -> motion map that keeps the newest ``capacity`` entries."""
+    """Thread-safe id -> motion map that keeps the newest ``capacity`` entries within ``max_bytes``."""
 
-    def __init__(self, capacity: int):
+    def __init__(self, capacity: int, max_bytes: int):
         self.capacity = capacity
+        self.max_bytes = max_bytes
         self._items: OrderedDict[str, StoredMotion] = OrderedDict()
+        self._bytes = 0
         self._lock = threading.Lock()
 
     def add(self, name: str, origin: str, motion: Motion, job_id: str | None = None,
@@ -86,8 +90,10 @@ class MotionStore:
         item = StoredMotion(uuid.uuid4().hex[:12], name, origin, motion, job_id, mask)  # type: ignore[arg-type]
         with self._lock:
             self._items[item.id] = item
-            while len(self._items) > self.capacity:
-                self._items.popitem(last=False)
+            self._bytes += motion.positions.nbytes
+            while len(self._items) > 1 and (len(self._items) > self.capacity or self._bytes > self.max_bytes):
+                _, old = self._items.popitem(last=False)
+                self._bytes -= old.motion.positions.nbytes
         return item
 
     def get(self, motion_id: str) -> StoredMotion:
@@ -100,8 +106,10 @@ class MotionStore:
 
     def remove(self, motion_id: str) -> None:
         with self._lock:
-            if self._items.pop(motion_id, None) is None:
+            item = self._items.pop(motion_id, None)
+            if item is None:
                 raise HTTPException(404, f"motion_id: no motion {motion_id!r}")
+            self._bytes -= item.motion.positions.nbytes
 
     def list(self) -> list[StoredMotion]:
         with self._lock:
@@ -133,12 +141,6 @@ def _safe_filename(name: str, suffix: str) -> str:
     return f"{stem[:80]}{suffix}"
 
 
-def _user_errors() -> tuple[type[Exception], ...]:
-    from motionsynth.errors import USER_ERRORS
-
-    return USER_ERRORS
-
-
 def _load_motion_file(path: Path, limits: Limits, display: str) -> Motion:
     """Read an uploaded file with `motionsynth.formats.load`; any failure becomes an `UploadError`."""
     from motionsynth import formats
@@ -151,7 +153,7 @@ def _load_motion_file(path: Path, limits: Limits, display: str) -> Motion:
         motion = formats.load(path)
     except MemoryError:
         raise UploadError(413, f"file: {display} describes more data than the server can hold") from None
-    except _user_errors() as e:
+    except USER_ERRORS as e:
         raise UploadError(400, f"file: cannot read {display}: {_without_path(str(e), path, display)}") from None
     except Exception as e:  # any reader failure on hostile bytes is the file's fault, not the server's
         log.info("reader failed on %s: %r", display, e)
@@ -202,7 +204,7 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
     root = _resolve_data_root(data_root)
     demos: dict[str, DemoEntry] = {d.id: d for d in find_demo_clips(root)}
     workdir = Path(tempfile.mkdtemp(prefix="motionsynth-web-", dir=temp_parent))
-    store = MotionStore(limits.max_motions)
+    store = MotionStore(limits.max_motions, limits.max_motion_bytes)
 
     def store_job_results(job: Job) -> None:
         base = job.motion_id and _name_of(store, job.motion_id) or (job.action or "motion")

@@ -8,12 +8,13 @@ import { Viewer } from './viewer.js';
 
 const $ = (id) => document.getElementById(id);
 
-const PALETTE = ['#36c5f0', '#ff7a59', '#7bd88f', '#c792ea', '#ffcb6b', '#f07178', '#89ddff', '#b5e550',
-  '#ff9cac', '#82aaff', '#f78c6c', '#c3e88d', '#e6b450', '#59c2ff', '#d4bfff', '#95e6cb'];
+// Sample colours; orange and red come last, since orange is the timeline's (and the input's) "to synthesise".
+const PALETTE = ['#36c5f0', '#7bd88f', '#c792ea', '#ffcb6b', '#82aaff', '#95e6cb', '#ff9cac', '#b5e550',
+  '#59c2ff', '#d4bfff', '#c3e88d', '#89ddff', '#e6b450', '#f07178', '#f78c6c', '#ff7a59'];
 const COLOR = {
   given: new THREE.Color('#8d949e'), // given poses in samples: grey, as in the paper's figures
   inputGiven: new THREE.Color('#d9dde3'),
-  inputMissing: new THREE.Color('#ff6a3d'),
+  inputMissing: new THREE.Color('#c2562b'), // dimmed orange: these poses will be replaced
   selected: new THREE.Color('#ffd54a'),
   ghost: new THREE.Color('#6c7480'),
 };
@@ -464,7 +465,7 @@ function maskChanged() {
     : `${pct.toFixed(pct < 10 ? 1 : 0)}% to synthesise · ${framesTouched} of ${T} frames touched`;
   $('mask-summary').classList.toggle('empty', missing === 0);
   $('mask-spec').value = state.maskSpec && state.maskSpec !== 'full' ? state.maskSpec : '';
-  $('mask-spec').placeholder = state.maskSpec === null ? 'painted by hand (type a mask text to replace it)' : 'mask text, e.g. inbetween:10:30';
+  $('mask-spec').placeholder = state.maskSpec === null ? 'painted by hand' : 'mask text, e.g. inbetween:10:30';
 }
 
 async function applySpec(spec, { quiet = false } = {}) {
