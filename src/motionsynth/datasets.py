@@ -171,7 +171,9 @@ class Normalizer:
         feats = to_features(windows, root, 0).reshape(-1, windows.shape[-2], 3)
         mean = feats.mean(axis=0)
         scale = np.abs(feats - mean).max(axis=0) * margin
-        scale = np.maximum(scale, 1e-3)  # zero-offset duplicate joints never move relative to their parent
+        # Joints that never move relative to the root (zero-offset duplicates) get a floor of 5 cm, so a small
+        # error there (the base at a frame whose root is missing) stays a small number.
+        scale = np.maximum(scale, 0.05)
         return cls(mean.astype(np.float32), scale.astype(np.float32))
 
     def to_dict(self) -> dict:
@@ -281,7 +283,10 @@ class Representation:
     """Positions <-> the model's (B, K, T) normalised series, for one skeleton and dataset.
 
     ``encode`` also returns the *base*: the missing entries filled by linear interpolation in time of the given
-    ones (the normalised mean pose where nothing is given), which residual models build on.
+    ones (the normalised mean pose where nothing is given), which residual models build on, and the *model
+    mask*: a joint's root-relative feature is only known where the root is given too, so at frames whose root is
+    missing every joint is left to the model (its given position still reaches the model through the base, and
+    comes back unchanged in :meth:`decode`).
     """
 
     normalizer: Normalizer
@@ -290,8 +295,14 @@ class Representation:
     def anchors(self, mask: np.ndarray) -> np.ndarray:
         return np.array([anchor_frame(m, self.root) for m in mask])
 
-    def encode(self, positions: np.ndarray, mask: np.ndarray, keep_missing: bool = False) -> tuple[np.ndarray, np.ndarray]:
-        """(B, T, J, 3) positions and (B, T, J) mask -> series and base, both (B, K, T) float32.
+    def model_mask(self, mask: np.ndarray) -> np.ndarray:
+        """(B, T, J) position mask -> the mask of known features (joint and root given)."""
+        return mask & mask[..., self.root : self.root + 1]
+
+    def encode(self, positions: np.ndarray, mask: np.ndarray, keep_missing: bool = False
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(B, T, J, 3) positions and (B, T, J) mask -> series and base, both (B, K, T) float32, and the
+        (B, T, J) model mask.
 
         ``keep_missing`` (training) encodes the missing entries too (the posterior needs them); otherwise they are
         never read, so they may hold anything, NaN included.
@@ -306,12 +317,13 @@ class Representation:
         filled = np.where(mask[..., None], positions, 0.0).astype(np.float32)
         if has_any.any():
             filled[has_any] = linear_interpolation(filled[has_any], mask[has_any]).astype(np.float32)
-        base = self.normalizer.normalize(to_features(filled, self.root, anchors))
+        # Clipped to the range the tanh outputs can reach back from: a base far outside it is a bad guess anyway.
+        base = np.clip(self.normalizer.normalize(to_features(filled, self.root, anchors)), -1.5, 1.5)
         base[~has_any] = 0.0
         source = positions if keep_missing else filled
         series = self.normalizer.normalize(to_features(source, self.root, anchors))
         flat = lambda a: np.ascontiguousarray(a.reshape(B, T, J * 3).transpose(0, 2, 1))
-        return flat(series), flat(base)
+        return flat(series), flat(base), self.model_mask(mask)
 
     def decode(self, series: np.ndarray, positions: np.ndarray, mask: np.ndarray) -> np.ndarray:
         """(B, K, T) series -> (B, T, J, 3) positions, the anchor's ground point taken from the given positions,

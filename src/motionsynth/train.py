@@ -133,9 +133,11 @@ class Trainer:
             self.model_ddp, self.d_ddp = self.model, [m for m in (self.disc, self.disc_rec, self.classifier) if m is not None]
 
     # -------------------------------------------------------------------------------- batches
-    def encode(self, positions: np.ndarray, mask: np.ndarray, keep_missing: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
-        series, base = self.data.representation.encode(positions, mask, keep_missing)
-        return torch.from_numpy(series).to(self.device), torch.from_numpy(base).to(self.device)
+    def encode(self, positions: np.ndarray, mask: np.ndarray, keep_missing: bool = False
+               ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Series, base and model mask as tensors on the device (see `Representation.encode`)."""
+        series, base, model_mask = self.data.representation.encode(positions, mask, keep_missing)
+        return tuple(torch.from_numpy(a).to(self.device) for a in (series, base, model_mask))
 
     def next_batch(self) -> dict[str, Any]:
         """This rank's slice of the next global batch (same stream on every rank)."""
@@ -156,10 +158,9 @@ class Trainer:
                 v[drop[sl]] = -1
             return torch.from_numpy(v).to(self.device)
 
-        series, base = self.encode(positions[sl], mask[sl], keep_missing=True)
+        series, base, model_mask = self.encode(positions[sl], mask[sl], keep_missing=True)
         return {
-            "series": series, "base": base,
-            "mask": torch.from_numpy(mask[sl]).to(self.device),
+            "series": series, "base": base, "mask": model_mask,
             "action": lab("action", True), "style": lab("style", True), "true_action": lab("action", False),
             "noise": (eps[0][sl].to(self.device), eps[1][sl].to(self.device)),
         }
@@ -246,8 +247,8 @@ class Trainer:
             pred = []
             for i in range(0, len(windows), 64):
                 w, mk = windows[i : i + 64], mask[i : i + 64]
-                series, base = self.encode(w, mk)
-                out = self.model.sample(series, torch.from_numpy(mk).to(self.device), generator=gen, base=base)
+                series, base, model_mask = self.encode(w, mk)
+                out = self.model.sample(series, model_mask, generator=gen, base=base)
                 pred.append(self.data.representation.decode(out.cpu().numpy(), w, mk))
             pred = np.concatenate(pred)
             base = getattr(baselines, baseline)(windows, mask)

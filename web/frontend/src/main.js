@@ -313,6 +313,7 @@ function rebuildRigs(refit) {
       viewer.addRig(src, {
         key: 'input',
         offset,
+        shadow: !overlay || i === 0,
         opacity: ghost ? 0.35 : 1,
         colorOf: (t, j) => (state.selection.has(j) ? COLOR.selected
           : ghost ? COLOR.ghost : state.mask[t * src.J + j] ? COLOR.inputGiven : COLOR.inputMissing),
@@ -329,13 +330,15 @@ function rebuildRigs(refit) {
       viewer.addRig(m, {
         key: `sample-${s.index}`,
         offset,
+        shadow: !overlay || i === 0, // stacked shadows would make one black disc
         ringColor: s.color,
         colorOf: (t, j) => {
           const given = mask ? mask[t * m.J + j] : srcMask ? maskAt(srcMask, src.T, src.J, t, ratio, j) : 0;
           return given ? COLOR.given : color;
         },
       });
-      addLabel(`sample-${s.index}`, `#${s.index + 1}`, s.color);
+      // Overlaid labels would sit on top of each other: there only the chosen sample is named.
+      addLabel(`sample-${s.index}`, overlay && s.index !== state.chosen ? '' : `#${s.index + 1}`, s.color);
     }
   });
   highlightChosen();
@@ -759,7 +762,7 @@ function renderSamples() {
 function choose(i) {
   if (i < 0 || i >= state.samples.length) return;
   state.chosen = i;
-  if (state.viewMode === 'single') rebuildRigs(false);
+  if (state.viewMode !== 'side') rebuildRigs(false);
   updateChosen();
 }
 

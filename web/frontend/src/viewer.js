@@ -40,13 +40,14 @@ class Rig {
       this.group.add(mesh);
     }
     this.shadow = new THREE.Mesh(
-      new THREE.CircleGeometry(0.32, 32),
+      new THREE.CircleGeometry(0.26, 32),
       new THREE.MeshBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.28, depthWrite: false }),
     );
     this.shadow.rotation.x = -Math.PI / 2;
+    this.shadow.visible = options.shadow !== false;
     this.group.add(this.shadow);
     this.ring = new THREE.Mesh(
-      new THREE.RingGeometry(0.36, 0.42, 48),
+      new THREE.RingGeometry(0.29, 0.33, 48),
       new THREE.MeshBasicMaterial({ color: options.ringColor || 0xffffff, transparent: true, opacity: 0.9,
         side: THREE.DoubleSide, depthWrite: false }),
     );
@@ -221,7 +222,7 @@ export class Viewer {
     const size = now.getSize(new THREE.Vector3());
     const radius = Math.max(0.75, 0.5 * Math.hypot(size.x, size.y, size.z));
     const fov = THREE.MathUtils.degToRad(this.camera.fov / 2);
-    const dist = (radius / Math.sin(Math.min(fov, fov * this.camera.aspect))) * 0.95;
+    const dist = (radius / Math.sin(Math.min(fov, fov * this.camera.aspect))) * 1.3;
     const dir = new THREE.Vector3(0.22, 0.2, 1).normalize();
     this.controls.target.copy(center);
     this.camera.position.copy(center).addScaledVector(dir, dist);

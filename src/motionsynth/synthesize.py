@@ -1,0 +1,284 @@
+"""Synthesis for users: load a checkpoint, then complete any masked motion, with K alternatives, at any length.
+
+>>> import motionsynth
+>>> synth = motionsynth.load()                       # the shipped CMU-Mocap model
+>>> clip = motionsynth.formats.load("walk.bvh")      # or a (T, J, 3) array on the model's skeleton
+>>> futures = synth.predict(clip[:20], frames=60, samples=5, seed=0)
+>>> filled = synth.complete(clip, "inbetween:10:30", samples=3)
+
+Requests up to the model's window use its first frames; longer ones run window by window, each window
+conditioned on the last frames of the one before and on every given frame that falls inside it (the seed's
+section 2), so a 60-second clip comes out as one continuous motion. Given entries come back unchanged.
+"""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+import torch
+
+from motionsynth import checkpoint as ckpt
+from motionsynth.config import Config
+from motionsynth.datasets import Representation
+from motionsynth.masks import MaskSpec, parse_mask, validate_mask
+from motionsynth.model import CVAE
+from motionsynth.motion import Motion
+from motionsynth.skeleton import Skeleton
+
+#: The checkpoint shipped inside the package (trained by `motionsynth train` on CMU-Mocap; see the README).
+SHIPPED = {"cmu": Path(__file__).resolve().parent / "checkpoints" / "cmu"}
+DEFAULT = "cmu"
+
+
+class SynthesisError(ValueError):
+    """A request the model cannot serve: wrong skeleton, unknown label, bad mask or length."""
+
+
+class Cancelled(Exception):
+    """Raised inside a synthesis call when its ``cancel`` event is set."""
+
+
+@dataclass
+class Synthesizer:
+    """A trained model with everything needed to turn requests into motions (see :func:`load`)."""
+
+    model: CVAE
+    representation: Representation
+    skeleton: Skeleton
+    fps: float
+    labels: dict[str, list[str]]
+    record: dict
+    device: torch.device = torch.device("cpu")
+    context: int = 16  # frames of the previous window that condition the next one
+
+    # ------------------------------------------------------------------ facts
+    @property
+    def window(self) -> int:
+        return self.model.cfg.window
+
+    @property
+    def actions(self) -> list[str]:
+        return list(self.labels.get("action", []))
+
+    @property
+    def styles(self) -> list[str]:
+        return list(self.labels.get("style", []))
+
+    def __repr__(self) -> str:
+        return (f"Synthesizer({self.record.get('data')} model, skeleton {self.skeleton.name}, {self.fps:g} fps, "
+                f"window {self.window}, step {self.record.get('step')}, actions {self.actions}, styles {self.styles})")
+
+    # ------------------------------------------------------------------ the one entry point
+    def complete(self, motion: Motion | np.ndarray, mask: np.ndarray | str | MaskSpec,
+                 action: str | None = None, style: str | None = None, samples: int = 1, seed: int | None = None,
+                 temperature: float = 1.0, progress: Callable[[int, int], None] | None = None,
+                 cancel: threading.Event | None = None) -> list[Motion]:
+        """Fill the missing entries of a motion.
+
+        Args:
+            motion: a `Motion` on the model's skeleton (resampled to the model's rate if needed) or a (T, J, 3)
+                array in metres at the model's rate. Missing entries are never read (they may be NaN).
+            mask: (T, J) or (T,) array, True = given, or a mask spec such as ``"inbetween:10:30"``.
+            action, style: label names (see ``.actions`` / ``.styles``); None = unconditioned.
+            samples: number of alternatives K.
+            seed: makes the samples reproducible.
+            temperature: scale of the prior's noise (0 = the prior's mean).
+            progress: called as ``progress(windows_done, windows_total)``.
+            cancel: an event; when set, the call stops between windows and raises `Cancelled`.
+        Returns:
+            K motions of the input's length at the model's frame rate, given entries equal to the input's.
+        """
+        positions, source_labels = self._positions(motion)
+        T = positions.shape[0]
+        if isinstance(mask, (str, MaskSpec)):
+            mask = parse_mask(mask, T, self.skeleton, rng=seed)
+        mask = validate_mask(mask, T, self.skeleton.num_joints)
+        if not 1 <= int(samples) <= 1000:
+            raise SynthesisError(f"samples must be between 1 and 1000, got {samples}")
+        given = mask[..., None]
+        if not np.isfinite(np.where(given, positions, 0.0)).all():
+            t = int(np.argwhere(~np.isfinite(np.where(given, positions, 0.0)))[0, 0])
+            raise SynthesisError(f"given entries hold NaN or infinite values (first at frame {t})")
+        out = self._windowed(positions, mask, self._label(action, "action"), self._label(style, "style"),
+                             int(samples), seed, temperature, progress, cancel)
+        labels = {k: v for k, v in source_labels.items() if k not in ("action", "style")}
+        if action:
+            labels["action"] = action
+        if style:
+            labels["style"] = style
+        return [Motion(o, self.skeleton, self.fps, labels=dict(labels), source=None, format="motionsynth",
+                       extras={"mask": mask.copy(), "sample": k, "seed": seed}) for k, o in enumerate(out)]
+
+    # ------------------------------------------------------------------ thin forms
+    def predict(self, motion: Motion | np.ndarray, frames: int, samples: int = 1, seed: int | None = None,
+                backward: bool = False, **kw) -> list[Motion]:
+        """Continue a clip by ``frames`` frames (or precede it, with ``backward=True``)."""
+        positions, _ = self._positions(motion)
+        T = positions.shape[0]
+        pad = np.zeros((int(frames), *positions.shape[1:]), np.float32)
+        full = np.concatenate([pad, positions] if backward else [positions, pad])
+        mask = np.zeros(full.shape[:2], bool)
+        (mask.__setitem__(slice(frames, None), True) if backward else mask.__setitem__(slice(0, T), True))
+        return self.complete(self._like(motion, full), mask, samples=samples, seed=seed, **kw)
+
+    def inbetween(self, motion: Motion | np.ndarray, start: int, gap: int, samples: int = 1,
+                  seed: int | None = None, **kw) -> list[Motion]:
+        """Re-synthesise frames ``start .. start+gap-1`` of a clip from the frames around them."""
+        positions, _ = self._positions(motion)
+        mask = np.ones(positions.shape[:2], bool)
+        if not (0 < start and start + gap <= positions.shape[0] and gap > 0):
+            raise SynthesisError(f"gap {start}..{start + gap - 1} must lie inside the clip of {positions.shape[0]} "
+                                 "frames with at least one given frame before it")
+        mask[start:start + gap] = False
+        return self.complete(motion, mask, samples=samples, seed=seed, **kw)
+
+    def keyframes(self, motion: Motion | np.ndarray, every: int | None = None, frames: Sequence[int] | None = None,
+                  samples: int = 1, seed: int | None = None, **kw) -> list[Motion]:
+        """Keep only key frames (every k-th, or the frames listed) and synthesise the rest."""
+        from motionsynth.masks import keyframe_mask
+
+        positions, _ = self._positions(motion)
+        mask = keyframe_mask(positions.shape[0], self.skeleton.num_joints, every=every, frames=frames)
+        return self.complete(motion, mask, samples=samples, seed=seed, **kw)
+
+    def repair_joints(self, motion: Motion | np.ndarray, joints: Sequence[str | int], frames: slice | None = None,
+                      samples: int = 1, seed: int | None = None, **kw) -> list[Motion]:
+        """Re-synthesise body parts or joints (names such as ``"left_arm"``) over a frame range (default all)."""
+        from motionsynth.masks import joints_mask
+
+        positions, _ = self._positions(motion)
+        idx = sorted({j for name in joints for j in (self.skeleton.part(name) if isinstance(name, str) else [name])})
+        mask = joints_mask(positions.shape[0], self.skeleton.num_joints, idx, frames)
+        return self.complete(motion, mask, samples=samples, seed=seed, **kw)
+
+    def generate(self, action: str | None = None, style: str | None = None, frames: int | None = None,
+                 seconds: float | None = None, samples: int = 1, seed: int | None = None, **kw) -> list[Motion]:
+        """Whole clips from nothing but the labels (default one window long)."""
+        if frames is None:
+            frames = int(round(seconds * self.fps)) if seconds is not None else self.window
+        if frames < 1:
+            raise SynthesisError(f"frames must be at least 1, got {frames}")
+        empty = np.zeros((frames, self.skeleton.num_joints, 3), np.float32)
+        return self.complete(empty, np.zeros((frames, self.skeleton.num_joints), bool), action=action,
+                             style=style, samples=samples, seed=seed, **kw)
+
+    # ------------------------------------------------------------------ internals
+    def _positions(self, motion: Motion | np.ndarray) -> tuple[np.ndarray, dict[str, str]]:
+        if isinstance(motion, Motion):
+            if not motion.skeleton.same_structure(self.skeleton):
+                raise SynthesisError(
+                    f"this checkpoint wants skeleton {self.skeleton.name!r} ({self.skeleton.num_joints} joints: "
+                    f"{', '.join(self.skeleton.joint_names[:6])}, ...), but the motion"
+                    f"{' from ' + motion.source if motion.source else ''} is on {motion.skeleton.name!r} "
+                    f"({motion.skeleton.num_joints} joints); use a checkpoint trained on that skeleton")
+            if abs(motion.fps - self.fps) > 1e-6:
+                motion = motion.resample(self.fps)
+            return motion.positions, dict(motion.labels)
+        arr = np.asarray(motion, dtype=np.float32)
+        if arr.ndim != 3 or arr.shape[1:] != (self.skeleton.num_joints, 3):
+            raise SynthesisError(f"motion array must have shape (T, {self.skeleton.num_joints}, 3) for skeleton "
+                                 f"{self.skeleton.name!r}, got {arr.shape}")
+        if arr.shape[0] < 1:
+            raise SynthesisError("motion has no frames")
+        return arr, {}
+
+    def _like(self, motion: Motion | np.ndarray, positions: np.ndarray) -> np.ndarray:
+        return positions
+
+    def _label(self, name: str | None, kind: str) -> int:
+        if name is None or name == "":
+            return -1
+        names = self.labels.get(kind, [])
+        if name not in names:
+            known = ", ".join(names) if names else f"none (this model has no {kind} labels)"
+            raise SynthesisError(f"unknown {kind} {name!r}; this checkpoint knows: {known}")
+        return names.index(name)
+
+    def _windows(self, T: int) -> list[int]:
+        """Start frames of the windows covering T frames: each overlaps the previous by ``context`` frames, the
+        last ends at T."""
+        W = self.window
+        if T <= W:
+            return [0]
+        starts, s = [0], 0
+        while s + W < T:
+            s = min(s + W - self.context, T - W)
+            starts.append(s)
+        return starts
+
+    @torch.no_grad()
+    def _windowed(self, positions: np.ndarray, mask: np.ndarray, action: int, style: int, K: int,
+                  seed: int | None, temperature: float, progress, cancel) -> np.ndarray:
+        W, T, J = self.window, positions.shape[0], self.skeleton.num_joints
+        T_pad = max(T, W)
+        pos = np.zeros((T_pad, J, 3), np.float32)
+        msk = np.zeros((T_pad, J), bool)
+        pos[:T] = np.where(mask[..., None], positions, 0.0)
+        msk[:T] = mask
+        out = np.repeat(pos[None], K, axis=0)  # (K, T_pad, J, 3): grows as windows are synthesised
+        done = np.repeat(msk[None], K, axis=0)  # entries known so far (given, or synthesised earlier)
+        gen = torch.Generator(device="cpu")
+        gen.manual_seed(int(seed) if seed is not None else int(torch.randint(0, 2**31 - 1, (1,)).item()))
+        act = torch.full((K,), action, dtype=torch.long, device=self.device)
+        sty = torch.full((K,), style, dtype=torch.long, device=self.device)
+        starts = self._windows(T_pad)
+        self.model.eval()
+        for i, s in enumerate(starts):
+            if cancel is not None and cancel.is_set():
+                raise Cancelled("synthesis cancelled")
+            win_pos, win_mask = out[:, s:s + W], done[:, s:s + W].copy()
+            series, base, model_mask = self.representation.encode(win_pos, win_mask)
+            eps_shape = (K, self.model.cfg.latent_channels, W // 8)
+            noise = torch.randn(eps_shape, generator=gen)
+            result = self._sample(torch.from_numpy(series), torch.from_numpy(model_mask), act, sty, noise,
+                                  temperature, torch.from_numpy(base))
+            synth = self.representation.decode(result, win_pos, win_mask)
+            out[:, s:s + W] = synth
+            done[:, s:s + W] = True
+            if progress is not None:
+                progress(i + 1, len(starts))
+        out = out[:, :T]
+        return np.where(mask[None, ..., None], positions[None], out).astype(np.float32)
+
+    def _sample(self, series, mask, action, style, noise, temperature, base) -> np.ndarray:
+        """One window for K samples: the prior path with explicit noise; (K, C, W) numpy."""
+        m = self.model
+        dev = self.device
+        series, mask, base = series.to(dev), mask.to(dev), base.to(dev)
+        chan = CVAE.channel_mask(mask)
+        base_in = base if m.cfg.residual else None
+        visible_in = series * chan + (base_in * (1 - chan) if base_in is not None else 0.0)
+        feats = m.encoder.features(visible_in, mask.float().transpose(1, 2))
+        mu, logvar = m.encoder.gaussian(m.encoder.prior_head, feats[-1])
+        z = mu + temperature * noise.to(dev) * torch.exp(0.5 * logvar)
+        cond = m.decoder.condition(action, style, series.shape[0], series.shape[-1], dev)
+        out = m.decoder(z, feats, cond, base_in)[-1]
+        return (chan * series + (1 - chan) * out).cpu().numpy()
+
+
+def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu") -> Synthesizer:
+    """A synthesiser from a checkpoint folder (or run folder, or ``model.safetensors``); default: the shipped
+    CMU-Mocap model. Also accepts the name of a shipped model (``"cmu"``)."""
+    if checkpoint is None or str(checkpoint) in SHIPPED:
+        name = DEFAULT if checkpoint is None else str(checkpoint)
+        checkpoint = SHIPPED[name]
+        if not (checkpoint / ckpt.MODEL_FILE).is_file():
+            raise ckpt.CheckpointError(f"the shipped {name!r} checkpoint is missing from {checkpoint}; "
+                                       "reinstall motionsynth or pass --checkpoint")
+    folder = ckpt.resolve(checkpoint)
+    record = ckpt.load_record(folder)
+    try:
+        cfg = Config.from_dict(record["config"])
+        skeleton = Skeleton.from_dict(record["skeleton"])
+        representation = Representation.from_dict(record["representation"])
+    except (KeyError, TypeError, ValueError) as e:
+        raise ckpt.CheckpointError(f"{folder / ckpt.RECORD_FILE} lacks or garbles {e}") from None
+    model = CVAE(cfg.model)
+    ckpt.load_state(model, ckpt.load_tensors(folder), "model", str(folder))
+    model.to(device).eval()
+    return Synthesizer(model, representation, skeleton, float(record["fps"]), record.get("labels", {}), record,
+                       torch.device(device))
