@@ -24,13 +24,11 @@ import torch
 from safetensors import SafetensorError
 from safetensors.torch import load_file, save_file
 
+from motionsynth.errors import CheckpointError  # defined there so that the CLI's error list needs no torch
+
 FORMAT = "motionsynth-checkpoint"
 VERSION = 1
 MODEL_FILE, RECORD_FILE, TRAIN_FILE = "model.safetensors", "checkpoint.json", "train.safetensors"
-
-
-class CheckpointError(ValueError):
-    """A checkpoint is missing, truncated, of an unknown version, or for another skeleton."""
 
 
 def code_revision() -> str:

@@ -40,7 +40,8 @@ def downsample(series: torch.Tensor, length: int) -> torch.Tensor:
     return series if series.shape[-1] == length else F.adaptive_avg_pool1d(series, length)
 
 
-def appearance_loss(outputs: list[torch.Tensor], target: torch.Tensor, weight: torch.Tensor | None = None) -> torch.Tensor:
+def appearance_loss(outputs: list[torch.Tensor], target: torch.Tensor, weight: torch.Tensor | None = None,
+                    weight_sums: list[torch.Tensor] | None = None) -> torch.Tensor:
     """Multi-scale L1: sum over output scales of the mean |output - down-sampled target|.
 
     Args:
@@ -48,16 +49,20 @@ def appearance_loss(outputs: list[torch.Tensor], target: torch.Tensor, weight: t
         target: (B, K, T) ground truth.
         weight: optional (B, K, T) entry weights in [0, 1] (the channel mask for the generative path, so only
             given entries count); averaged over the weighted entries.
+        weight_sums: optional denominators, one per output, instead of this batch's summed (down-sampled)
+            weights. Under DDP each rank passes the global sums divided by the world size, so that the ranks'
+            average is the loss of the whole global batch rather than a mean of per-rank means.
     """
     total = target.new_zeros(())
-    for out in outputs:
+    for s, out in enumerate(outputs):
         t = downsample(target, out.shape[-1])
         err = (out - t).abs()
         if weight is None:
             total = total + err.mean()
         else:
             w = downsample(weight, out.shape[-1])
-            total = total + (err * w).sum() / w.sum().clamp(min=1.0)
+            denominator = w.sum() if weight_sums is None else weight_sums[s]
+            total = total + (err * w).sum() / denominator.clamp(min=1.0)
     return total
 
 
@@ -76,8 +81,14 @@ def feature_matching_loss(fake_features: list[torch.Tensor], real_features: list
     return sum((f - r.detach()).abs().mean() for f, r in zip(fake_features, real_features)) / len(fake_features)
 
 
-def classifier_loss(logits: torch.Tensor, labels: torch.Tensor) -> torch.Tensor:
-    """Cross-entropy over windows with a known label (label -1 = unknown, ignored)."""
-    if (labels >= 0).sum() == 0:
-        return logits.new_zeros(())
-    return F.cross_entropy(logits, labels, ignore_index=-1)
+def classifier_loss(logits: torch.Tensor, labels: torch.Tensor, count: torch.Tensor | None = None) -> torch.Tensor:
+    """Cross-entropy over windows with a known label (label -1 = unknown, ignored), averaged over those windows
+    (or divided by ``count``: under DDP the global number of known labels over the world size).
+
+    Without any known label it is 0 but still a function of ``logits``, so that every parameter gets a (zero)
+    gradient: DDP waits for one from every rank."""
+    known = labels >= 0
+    if not known.any():
+        return logits.sum() * 0.0
+    total = F.cross_entropy(logits, labels, ignore_index=-1, reduction="sum")
+    return total / (known.sum() if count is None else count.clamp(min=1.0))

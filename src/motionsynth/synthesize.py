@@ -24,18 +24,18 @@ import torch
 from motionsynth import checkpoint as ckpt
 from motionsynth.config import Config
 from motionsynth.datasets import Representation
+from motionsynth.errors import CheckpointError, SynthesisError
 from motionsynth.masks import MaskSpec, parse_mask, validate_mask
 from motionsynth.model import CVAE
 from motionsynth.motion import Motion
 from motionsynth.skeleton import Skeleton
 
-#: The checkpoint shipped inside the package (trained by `motionsynth train` on CMU-Mocap; see the README).
-SHIPPED = {"cmu": Path(__file__).resolve().parent / "checkpoints" / "cmu"}
+#: The checkpoints shipped inside the package (trained by `motionsynth train`, copied by
+#: scripts/ship_checkpoint.py; see the README): CMU-Mocap (free for all uses) and Bandai-Namco-Research-
+#: Motiondataset-2 (CC BY-NC 4.0: the model is for non-commercial use only; its record's "licence" says so).
+_CHECKPOINTS = Path(__file__).resolve().parent / "checkpoints"
+SHIPPED = {"cmu": _CHECKPOINTS / "cmu", "bandai": _CHECKPOINTS / "bandai"}
 DEFAULT = "cmu"
-
-
-class SynthesisError(ValueError):
-    """A request the model cannot serve: wrong skeleton, unknown label, bad mask or length."""
 
 
 class Cancelled(Exception):
@@ -68,6 +68,17 @@ class Synthesizer:
     def styles(self) -> list[str]:
         return list(self.labels.get("style", []))
 
+    @property
+    def licence(self) -> dict:
+        """The terms the weights inherit from their training data (shipped checkpoints record them), e.g.
+        ``{"name": "CC BY-NC 4.0", "commercial_use": False, ...}``; empty when the record does not say."""
+        return dict(self.record.get("licence", {}))
+
+    def check_labels(self, action: str | None = None, style: str | None = None) -> None:
+        """Raise `SynthesisError` (listing the known names) unless the labels are known or None."""
+        self._label(action, "action")
+        self._label(style, "style")
+
     def __repr__(self) -> str:
         return (f"Synthesizer({self.record.get('data')} model, skeleton {self.skeleton.name}, {self.fps:g} fps, "
                 f"window {self.window}, step {self.record.get('step')}, actions {self.actions}, styles {self.styles})")
@@ -96,6 +107,8 @@ class Synthesizer:
         T = positions.shape[0]
         if isinstance(mask, (str, MaskSpec)):
             mask = parse_mask(mask, T, self.skeleton, rng=seed)
+        elif isinstance(motion, Motion) and motion.num_frames != T:
+            mask = self._resample_mask(mask, motion, T)
         mask = validate_mask(mask, T, self.skeleton.num_joints)
         if not 1 <= int(samples) <= 1000:
             raise SynthesisError(f"samples must be between 1 and 1000, got {samples}")
@@ -119,6 +132,8 @@ class Synthesizer:
         """Continue a clip by ``frames`` frames (or precede it, with ``backward=True``)."""
         positions, _ = self._positions(motion)
         T = positions.shape[0]
+        if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 1:
+            raise SynthesisError(f"frames={frames!r}: the number of frames to predict must be a whole number >= 1")
         pad = np.zeros((int(frames), *positions.shape[1:]), np.float32)
         full = np.concatenate([pad, positions] if backward else [positions, pad])
         mask = np.zeros(full.shape[:2], bool)
@@ -175,6 +190,8 @@ class Synthesizer:
                     f"{', '.join(self.skeleton.joint_names[:6])}, ...), but the motion"
                     f"{' from ' + motion.source if motion.source else ''} is on {motion.skeleton.name!r} "
                     f"({motion.skeleton.num_joints} joints); use a checkpoint trained on that skeleton")
+            if motion.num_frames < 1:
+                raise SynthesisError(f"motion{' from ' + motion.source if motion.source else ''} has no frames")
             if abs(motion.fps - self.fps) > 1e-6:
                 motion = motion.resample(self.fps)
             return motion.positions, dict(motion.labels)
@@ -188,6 +205,16 @@ class Synthesizer:
 
     def _like(self, motion: Motion | np.ndarray, positions: np.ndarray) -> np.ndarray:
         return positions
+
+    def _resample_mask(self, mask: np.ndarray, motion: Motion, T: int) -> np.ndarray:
+        """A (T0, J) or (T0,) array mask given at the motion's own rate -> the model's T frames, each taking
+        the mask of the source frame nearest in time (an integer rate ratio keeps every k-th row, as the
+        positions do). A mask of any other length is passed on for `validate_mask` to refuse."""
+        mask = np.asarray(mask)
+        if mask.ndim not in (1, 2) or mask.shape[0] != motion.num_frames:
+            return mask
+        src = np.rint(np.arange(T) * motion.fps / self.fps).astype(np.int64)
+        return mask[np.minimum(src, motion.num_frames - 1)]
 
     def _label(self, name: str | None, kind: str) -> int:
         if name is None or name == "":
@@ -262,12 +289,12 @@ class Synthesizer:
 
 def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu") -> Synthesizer:
     """A synthesiser from a checkpoint folder (or run folder, or ``model.safetensors``); default: the shipped
-    CMU-Mocap model. Also accepts the name of a shipped model (``"cmu"``)."""
+    CMU-Mocap model. Also accepts the name of a shipped model (``"cmu"``, ``"bandai"``)."""
     if checkpoint is None or str(checkpoint) in SHIPPED:
         name = DEFAULT if checkpoint is None else str(checkpoint)
         checkpoint = SHIPPED[name]
         if not (checkpoint / ckpt.MODEL_FILE).is_file():
-            raise ckpt.CheckpointError(f"the shipped {name!r} checkpoint is missing from {checkpoint}; "
+            raise CheckpointError(f"the shipped {name!r} checkpoint is missing from {checkpoint}; "
                                        "reinstall motionsynth or pass --checkpoint")
     folder = ckpt.resolve(checkpoint)
     record = ckpt.load_record(folder)
@@ -276,7 +303,7 @@ def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu
         skeleton = Skeleton.from_dict(record["skeleton"])
         representation = Representation.from_dict(record["representation"])
     except (KeyError, TypeError, ValueError) as e:
-        raise ckpt.CheckpointError(f"{folder / ckpt.RECORD_FILE} lacks or garbles {e}") from None
+        raise CheckpointError(f"{folder / ckpt.RECORD_FILE} lacks or garbles {e}") from None
     model = CVAE(cfg.model)
     ckpt.load_state(model, ckpt.load_tensors(folder), "model", str(folder))
     model.to(device).eval()

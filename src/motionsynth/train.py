@@ -166,6 +166,18 @@ class Trainer:
         }
 
     # -------------------------------------------------------------------------------- one step
+    def _world_share(self, local: list[torch.Tensor]) -> list[torch.Tensor] | None:
+        """Under DDP, the global sums of per-rank counts divided by the world size (None in one process).
+
+        Losses averaged over a data-dependent number of entries (given entries, known labels) divide by this
+        instead of their rank's own count, so that DDP's average of the ranks' gradients is the gradient of the
+        whole global batch's loss, as in one process."""
+        if self.ddp.world == 1:
+            return None
+        sums = torch.stack([v.detach().float() for v in local])
+        dist.all_reduce(sums)
+        return list(sums / self.ddp.world)
+
     def train_step(self, batch: dict[str, Any]) -> dict[str, float]:
         tc = self.cfg.train
         self.model.train()
@@ -181,7 +193,8 @@ class Trainer:
             logs["app_rec"] = L.appearance_loss(out["rec"], x)
             logs["kl_rec"] = L.kl_reconstructive(out["posterior"], visible_ratio)
             if tc.two_branch:
-                logs["app_gen"] = L.appearance_loss(out["gen"], x, weight=m)
+                sums = self._world_share([L.downsample(m, o.shape[-1]).sum() for o in out["gen"]])
+                logs["app_gen"] = L.appearance_loss(out["gen"], x, weight=m, weight_sums=sums)
                 logs["kl_gen"] = L.kl_generative(out["posterior"], out["prior"])
                 fake = m * x + (1 - m) * out["gen"][-1]
             else:  # one-branch CVAE: z from the posterior only, the prior pulled towards it
@@ -196,7 +209,9 @@ class Trainer:
                                                      self.disc_rec.features(x, act, sty))
                 total = total + tc.w_adversarial * logs["adv"] + tc.w_feature_matching * logs["fm"]
                 if self.classifier is not None:
-                    logs["cls_g"] = L.classifier_loss(self.classifier(fake), batch["action"])
+                    known = self._world_share([(batch["action"] >= 0).sum()])
+                    logs["cls_g"] = L.classifier_loss(self.classifier(fake), batch["action"],
+                                                      count=None if known is None else known[0])
                     total = total + tc.w_classifier * logs["cls_g"]
         self.opt_g.zero_grad(set_to_none=True)
         total.backward()
@@ -212,7 +227,9 @@ class Trainer:
                 logs["d_rec"] = L.lsgan_discriminator_loss(disc_rec(x, act, sty), disc_rec(rec.detach(), act, sty))
                 d_total = logs["d"] + logs["d_rec"]
                 if self.classifier is not None:
-                    logs["cls_real"] = L.classifier_loss(self.d_ddp[2](x), batch["true_action"])
+                    known = self._world_share([(batch["true_action"] >= 0).sum()])
+                    logs["cls_real"] = L.classifier_loss(self.d_ddp[2](x), batch["true_action"],
+                                                         count=None if known is None else known[0])
                     d_total = d_total + logs["cls_real"]
             self.opt_d.zero_grad(set_to_none=True)
             d_total.backward()
@@ -311,7 +328,9 @@ class Trainer:
         saved = record["skeleton"]
         skel = self.data.train.skeleton
         if saved["joint_names"] != list(skel.joint_names) or saved["parents"] != list(skel.parents):
-            raise ckpt.CheckpointError(f"{folder} was trained on skeleton {saved['name']!r}, not {skel.name!r}")
+            raise ckpt.CheckpointError(f"{folder} was trained on skeleton {saved['name']!r} "
+                                       f"({len(saved['joint_names'])} joints), not on this data's {skel.name!r} "
+                                       f"({skel.num_joints} joints)")
         model_t = ckpt.load_tensors(folder)
         ckpt.load_state(self.model, model_t, "model", str(folder))
         train_t = ckpt.load_tensors(folder, ckpt.TRAIN_FILE)
@@ -408,3 +427,18 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
         if ddp.world > 1:
             dist.destroy_process_group()
     return trainer
+
+
+def validate_checkpoint(checkpoint: str | Path, data_root: str | Path | None = None,
+                        max_windows: int | None = None) -> dict[str, Any]:
+    """Run the training run's validation (VALIDATION_TASKS on the test split) on a saved checkpoint."""
+    from motionsynth.synthesize import load
+
+    synth = load(checkpoint)
+    cfg = Config.from_dict(synth.record["config"])
+    data = prepare_data(cfg, data_root, verbose=False)
+    data.representation = synth.representation  # the checkpoint's own normalisation, not a refit
+    trainer = Trainer(cfg, data)
+    trainer.model = synth.model
+    return {"checkpoint": str(checkpoint), "step": synth.record.get("step"), "data": cfg.data, "fps": cfg.fps,
+            "window": cfg.model.window, "tasks": trainer.validate(max_windows)}

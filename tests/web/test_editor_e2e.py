@@ -85,9 +85,9 @@ def drive_editor(browser, url: str, demo_id: str, tmp_path: Path, job_timeout_s:
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-    page.set_default_timeout(15_000)
+    page.set_default_timeout(30_000)  # generous: CI machines may be busy
     try:
-        page.goto(url + "/")
+        page.goto(url + "/", timeout=60_000)
         page.wait_for_function(f"[...document.querySelectorAll('#demo-select option')]"
                                f".some(o => o.value === 'demo:{demo_id}')")
         page.select_option("#demo-select", value=f"demo:{demo_id}")
@@ -111,8 +111,10 @@ def drive_editor(browser, url: str, demo_id: str, tmp_path: Path, job_timeout_s:
 
         page.fill("#samples", "3")
         page.click("#synthesize")
-        page.wait_for_function("window.motionsynthEditor.summary().samples.length === 3",
-                               timeout=job_timeout_s * 1000)
+        page.wait_for_function("window.motionsynthEditor.summary().samples.length === 3"
+                               " || document.querySelector('.toast.error') !== null", timeout=job_timeout_s * 1000)
+        failure = page.locator(".toast.error")
+        assert failure.count() == 0, failure.first.text_content()
         rigs = page.evaluate("window.motionsynthEditor.summary().rigs")
         assert rigs == ["input", "sample-0", "sample-1", "sample-2"]
 
@@ -159,10 +161,10 @@ def _save_screenshot(page, path: str, timeline_box: dict) -> None:
     from PIL import Image
 
     page.evaluate("document.querySelectorAll('style').forEach(s => s.textContent.includes('.labels') && s.remove())")
-    track = timeline_box["width"] - LABEL_W - 8
-    page.mouse.click(timeline_box["x"] + LABEL_W + 0.55 * track, timeline_box["y"] + 10)  # scrub into the gap
     if page.evaluate("window.motionsynthEditor.summary().playing"):
         page.click("#play")
+    track = timeline_box["width"] - LABEL_W - 8
+    page.mouse.click(timeline_box["x"] + LABEL_W + 0.55 * track, timeline_box["y"] + 10)  # scrub into the gap
     page.click("#reframe")
     page.wait_for_timeout(600)
     image = Image.open(io.BytesIO(page.screenshot())).convert("RGB")
@@ -175,8 +177,9 @@ def _check_download(path: Path, data_root: Path, clip: str) -> None:
     back = formats.load(path)
     source = formats.load(data_root / clip)
     assert path.suffix == ".bvh"
-    assert back.num_frames == source.num_frames and back.num_joints == source.num_joints
-    assert np.isfinite(back.positions).all()
+    # A model may work at its own frame rate (CMU's 120 fps clip comes back at 60): the same span of time.
+    assert abs(back.duration - source.duration) <= 1.01 / back.fps, (back, source)
+    assert back.num_joints == source.num_joints and np.isfinite(back.positions).all()
 
 
 def test_editor_workflow_with_a_test_double(browser, data_root, double, tmp_path):
@@ -187,6 +190,7 @@ def test_editor_workflow_with_a_test_double(browser, data_root, double, tmp_path
                                      screenshot=os.environ.get("MOTIONSYNTH_EDITOR_SCREENSHOT"))
     _check_download(path, data_root, BANDAI_CLIP)
     assert [c["samples"] for c in double.calls] == [1, 1, 1] and summary["chosen"] == 1
+    assert not app.state.workdir.exists()  # uvicorn's shutdown removed the server's temporary folder
 
 
 def test_editor_workflow_with_the_real_model(browser, data_root, tmp_path):
@@ -214,7 +218,7 @@ def test_editor_shows_a_clear_error_for_a_bad_upload(browser, double, tmp_path):
     with running_server(app) as url:
         page = browser.new_page()
         try:
-            page.goto(url + "/")
+            page.goto(url + "/", timeout=60_000)
             page.wait_for_function("document.querySelector('#model-status').textContent.includes('Model')")
             page.set_input_files("#file-input", str(bad))
             toast = page.locator(".toast.error")

@@ -31,6 +31,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--resume", action="store_true", help="continue the run in RUN_DIR from its latest checkpoint")
     p.set_defaults(handler=run)
 
+    v = sub.add_parser("validate", help="the training validation (missing-entry MPJPE vs baselines) of a checkpoint")
+    v.add_argument("checkpoint", nargs="?", default="cmu", help="checkpoint folder, run folder or shipped name")
+    add_data_root(v)
+    v.add_argument("--max-windows", type=int, default=None)
+    v.add_argument("--json", action="store_true")
+    v.set_defaults(handler=run_validate)
+
 
 def run(args: argparse.Namespace) -> int:
     from motionsynth.config import preset, with_overrides
@@ -50,4 +57,22 @@ def run(args: argparse.Namespace) -> int:
     cfg.train.bf16 = args.bf16
     trainer = train(cfg, args.out, data_root=args.data_root, resume=args.resume, device=args.device)
     print(f"finished at step {trainer.step}; checkpoint in {args.out}")
+    return 0
+
+
+def run_validate(args: argparse.Namespace) -> int:
+    import json
+
+    from motionsynth.train import validate_checkpoint
+
+    result = validate_checkpoint(args.checkpoint, args.data_root, args.max_windows)
+    if args.json:
+        print(json.dumps(result, indent=1))
+        return 0
+    print(f"{result['checkpoint']} (step {result['step']}, {result['data']} test split, {result['fps']:g} fps, "
+          f"window {result['window']}): MPJPE on the missing entries, mm")
+    print(f"{'task':<20} {'windows':>7} {'model':>8} {'baseline':>22}")
+    for task, r in result["tasks"].items():
+        (bname, bval), = [(k[:-3], v) for k, v in r.items() if k.endswith("_mm") and k != "model_mm"]
+        print(f"{task:<20} {r['windows']:>7} {r['model_mm']:>8.1f} {bval:>8.1f} {bname:>13}")
     return 0

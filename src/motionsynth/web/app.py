@@ -209,7 +209,11 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
     def store_job_results(job: Job) -> None:
         base = job.motion_id and _name_of(store, job.motion_id) or (job.action or "motion")
         for k, m in enumerate(job.results):
-            item = store.add(f"{base} sample {k + 1}", "sample", m, job_id=job.id, mask=job.mask)
+            # The mask as the synthesizer applied it (at its frame rate), else the one asked for.
+            mask = next((x for x in (m.extras.get("mask"), job.mask)
+                         if x is not None and np.shape(x) == m.positions.shape[:2]), None)
+            item = store.add(f"{base} sample {k + 1}", "sample", m, job_id=job.id,
+                             mask=None if mask is None else np.asarray(mask, bool))
             job.result_ids.append(item.id)
 
     jobs = JobManager(synthesizer, store_job_results, limits.max_jobs) if synthesizer is not None else None

@@ -1,9 +1,9 @@
 """Synthesis jobs: run in one worker thread, report progress, stop early when cancelled.
 
 A job draws its K samples one after another and checks its cancellation flag between them. A synthesizer
-whose ``complete`` / ``generate`` accepts a ``progress`` keyword gets a callback ``progress(done, total)``
-instead (called between windows, say); it draws all K samples in one call and the callback raises
-`JobCancelled` to stop it.
+whose ``complete`` / ``generate`` accepts a ``progress`` keyword (as `motionsynth.synthesize.Synthesizer` does)
+draws all K samples in one call instead: it gets a callback ``progress(done, total)``, called between windows,
+which raises `JobCancelled` once the job is cancelled, and the job's flag as ``cancel=`` if it takes one.
 """
 
 from __future__ import annotations
@@ -85,6 +85,8 @@ def run_job(synthesizer: Any, job: Job) -> list[Motion]:
             job.progress = float(np.clip(done / of, 0.0, 1.0)) if of else 0.0
             job.message = f"synthesising ({job.progress:.0%})"
 
+        if _accepts(fn, "cancel"):  # the synthesizer's own flag, checked between windows
+            kwargs["cancel"] = job.cancel_flag
         out = list(fn(*args, **kwargs, samples=total, seed=job.seed, progress=progress))
         job.check_cancelled()
         job.done = len(out)
@@ -171,9 +173,10 @@ class JobManager:
             results = run_job(self.synthesizer, job)
             job.results = results
             self.on_done(job)
-        except JobCancelled:
-            job.state, job.message = "cancelled", f"cancelled after {job.done} of {job.samples} samples"
         except Exception as e:  # a failed job reports why; the server keeps serving
+            if isinstance(e, JobCancelled) or job.cancel_flag.is_set():  # (the synthesizer's own Cancelled too)
+                job.state, job.message = "cancelled", f"cancelled after {job.done} of {job.samples} samples"
+                return
             job.state, job.error = "failed", f"{type(e).__name__}: {e}"
             job.message = "failed"
         else:

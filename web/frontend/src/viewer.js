@@ -220,9 +220,11 @@ export class Viewer {
     now.min.y = Math.min(now.min.y, this.floorY);
     const center = now.getCenter(new THREE.Vector3());
     const size = now.getSize(new THREE.Vector3());
-    const radius = Math.max(0.75, 0.5 * Math.hypot(size.x, size.y, size.z));
-    const fov = THREE.MathUtils.degToRad(this.camera.fov / 2);
-    const dist = (radius / Math.sin(Math.min(fov, fov * this.camera.aspect))) * 1.3;
+    // Far enough that the box's width fits the horizontal field of view and its height the vertical one.
+    const tanV = Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2));
+    const tanH = tanV * this.camera.aspect;
+    const half = Math.max(0.6, Math.hypot(size.x, size.z) / 2);
+    const dist = 1.25 * Math.max(half / tanH, Math.max(0.9, size.y / 2) / tanV) + half * 0.5;
     const dir = new THREE.Vector3(0.22, 0.2, 1).normalize();
     this.controls.target.copy(center);
     this.camera.position.copy(center).addScaledVector(dir, dist);

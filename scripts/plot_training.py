@@ -1,0 +1,61 @@
+"""Plot a training run's loss curves and validation errors from its log.jsonl.
+
+    python scripts/plot_training.py RUN_DIR --out docs/training_cmu.png
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run_dir")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--title", default=None)
+    args = ap.parse_args()
+    train, val = [], []
+    for line in (Path(args.run_dir) / "log.jsonl").read_text().splitlines():
+        entry = json.loads(line)
+        (val if "validation" in entry else train).append(entry)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.2))
+    steps = [e["step"] for e in train]
+    for key, label in (("app_rec", "appearance, reconstructive"), ("app_gen", "appearance, generative"),
+                       ("kl_rec", "KL reconstructive"), ("kl_gen", "KL generative"), ("adv", "adversarial (G)"),
+                       ("d", "discriminator")):
+        if train and key in train[0]:
+            ax1.plot(steps, [e[key] for e in train], label=label, lw=1)
+    ax1.set_yscale("log")
+    ax1.set_xlabel("step")
+    ax1.set_ylabel("loss (log scale)")
+    ax1.set_title("training losses")
+    ax1.legend(fontsize=8)
+    if val:
+        vsteps = [e["step"] for e in val]
+        colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        for i, task in enumerate(val[0]["validation"]):
+            rows = [e["validation"][task] for e in val]
+            ax2.plot(vsteps, [r["model_mm"] for r in rows], color=colours[i % 10], label=f"{task}: model")
+            (bkey,) = [k for k in rows[0] if k.endswith("_mm") and k != "model_mm"]
+            ax2.axhline(rows[-1][bkey], color=colours[i % 10], ls="--", lw=1, label=f"{task}: {bkey[:-3]}")
+        ax2.set_yscale("log")
+        ax2.set_xlabel("step")
+        ax2.set_ylabel("MPJPE on missing entries (mm, log)")
+        ax2.set_title("validation on the test split (dashed: baseline)")
+        ax2.legend(fontsize=6.5, ncol=2)
+    fig.suptitle(args.title or str(args.run_dir))
+    fig.tight_layout()
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(args.out, dpi=90)
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

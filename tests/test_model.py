@@ -1,0 +1,231 @@
+"""The CVAE, discriminators and classifier: shapes for every task mask and output scale, given entries kept
+exactly, spectral normalisation everywhere, ablation switches, seeded sampling."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+from torch.nn.utils import parametrize
+from torch.nn.utils.parametrizations import _SpectralNorm
+
+from motionsynth.config import ModelConfig
+from motionsynth.formats.expmap import CMU_SKELETON
+from motionsynth.masks import parse_mask
+from motionsynth.model import CVAE, ActionClassifier, Discriminator, one_hot
+
+J = CMU_SKELETON.num_joints
+K = 3 * J
+B = 3
+# The task masks of the brief; inbetween:10:30 and joints:...@5-40 need at least 41 frames, hence T = 64 there.
+MASK_SPECS = ["predict:10", "predict:10:backward", "inbetween:10:30", "keyframes:8", "joints:left_arm@5-40",
+              "random:0.5", "empty", "full"]
+
+
+def tiny(window: int = 32, **kw) -> ModelConfig:
+    return ModelConfig(window=window, num_joints=J, widths=(16, 32), latent_channels=8, num_actions=9, num_styles=7,
+                       disc_width=16, **kw)
+
+
+def batch(window: int, spec: str = "random:0.5", seed: int = 0) -> tuple[torch.Tensor, torch.Tensor]:
+    """A (B, K, T) series in (-1, 1) and a (B, T, J) mask built from ``spec``."""
+    g = torch.Generator().manual_seed(seed)
+    series = torch.rand(B, K, window, generator=g) * 1.6 - 0.8
+    rng = np.random.default_rng(seed)
+    mask = np.stack([parse_mask(spec, window, CMU_SKELETON, rng=rng) for _ in range(B)])
+    return series, torch.from_numpy(mask)
+
+
+def labels(actions: list[int], styles: list[int]) -> tuple[torch.Tensor, torch.Tensor]:
+    return torch.tensor(actions), torch.tensor(styles)
+
+
+@pytest.fixture(scope="module")
+def model64() -> CVAE:
+    torch.manual_seed(0)
+    return CVAE(tiny(window=64)).eval()
+
+
+@pytest.mark.parametrize("spec", MASK_SPECS)
+def test_forward_shapes_for_every_task_mask_and_scale(model64: CVAE, spec: str):
+    T, Z = 64, model64.cfg.latent_channels
+    series, mask = batch(T, spec)
+    assert mask.shape == (B, T, J)
+    action, style = labels([0, 8, -1], [6, -1, 3])
+    out = model64(series, mask, action, style, base=series.clone())
+    for path in ("rec", "gen"):
+        assert [tuple(o.shape) for o in out[path]] == [(B, K, T // 8), (B, K, T // 4), (B, K, T // 2), (B, K, T)]
+        assert all(torch.isfinite(o).all() for o in out[path])
+        # tanh outputs (the last one smoothed by a convex kernel) stay inside (-1, 1)
+        assert all(o.abs().max() <= 1.0 for o in out[path])
+    for name in ("prior", "posterior"):
+        mu, logvar = out[name]
+        assert mu.shape == logvar.shape == (B, Z, T // 8)
+        assert logvar.min() >= -10.0 and logvar.max() <= 10.0  # clamped
+    one_branch = model64(series, mask, action, style, two_branch=False)
+    assert "gen" not in one_branch and len(one_branch["rec"]) == 4
+    sample = model64.sample(series, mask, action, style, generator=torch.Generator().manual_seed(1))
+    assert sample.shape == (B, K, T) and torch.isfinite(sample).all()
+
+
+@pytest.mark.parametrize("spec", MASK_SPECS)
+@pytest.mark.parametrize("residual", [False, True])
+def test_sample_returns_given_entries_unchanged(spec: str, residual: bool):
+    torch.manual_seed(0)
+    model = CVAE(tiny(window=64, residual=residual)).eval()
+    series, mask = batch(64, spec, seed=3)
+    base = torch.rand(series.shape, generator=torch.Generator().manual_seed(5)) - 0.5
+    out = model.sample(series, mask, *labels([1, 2, 3], [0, 1, 2]), generator=torch.Generator().manual_seed(0),
+                       base=base)
+    given = CVAE.channel_mask(mask).bool()
+    assert torch.equal(out[given], series[given])  # bit for bit
+    if spec == "full":
+        assert torch.equal(out, series)
+    if spec != "full":  # the missing entries are synthesised, not copied from the (unseen) input
+        assert not torch.allclose(out[~given], series[~given])
+
+
+def test_channel_mask_layout():
+    """Joint j owns channels 3j, 3j+1, 3j+2 (x, y, z) of the series."""
+    mask = torch.zeros(1, 4, J, dtype=torch.bool)
+    mask[0, 2, 5] = True
+    m = CVAE.channel_mask(mask)
+    assert m.shape == (1, K, 4)
+    assert m.sum() == 3 and m[0, 15:18, 2].tolist() == [1.0, 1.0, 1.0]
+
+
+def test_fresh_residual_model_starts_at_its_base():
+    """Residual scales start at 0, so a fresh residual model outputs the smoothed base on missing entries."""
+    torch.manual_seed(0)
+    model = CVAE(tiny(residual=True)).eval()
+    series, mask = batch(32, "random:0.5", seed=1)
+    base = torch.rand(series.shape, generator=torch.Generator().manual_seed(2)) - 0.5
+    out = model.sample(series, mask, generator=torch.Generator().manual_seed(0), base=base)
+    smoothed = F.conv1d(F.pad(base, (1, 1), mode="replicate"), torch.tensor([[[0.25, 0.5, 0.25]]]).repeat(K, 1, 1),
+                        groups=K)
+    m = CVAE.channel_mask(mask)
+    assert (out - (m * series + (1 - m) * smoothed)).abs().max() < 1e-6
+
+
+def _sn_layers(module: nn.Module) -> list[nn.Module]:
+    layers = [m for m in module.modules() if isinstance(m, (nn.Conv1d, nn.Linear))]
+    for m in layers:
+        assert parametrize.is_parametrized(m, "weight"), f"{type(m).__name__} without a parametrized weight"
+        kinds = [type(p) for p in m.parametrizations.weight]
+        assert kinds == [_SpectralNorm], f"{m}: parametrizations {kinds}"
+    return layers
+
+
+@pytest.mark.parametrize("use_aam,use_attention,residual", [(True, True, False), (False, False, True)])
+def test_spectral_norm_on_every_conv_and_linear(use_aam: bool, use_attention: bool, residual: bool):
+    cfg = tiny(use_aam=use_aam, use_attention=use_attention, residual=residual)
+    cvae, disc, cls = CVAE(cfg), Discriminator(cfg), ActionClassifier(cfg, cfg.num_actions)
+    n_cvae, n_disc, n_cls = len(_sn_layers(cvae)), len(_sn_layers(disc)), len(_sn_layers(cls))
+    assert n_cvae > 20 and n_disc > 5 and n_cls > 5
+    assert any(isinstance(m, nn.Linear) for m in cls.modules())
+
+
+def test_spectral_norm_bounds_the_largest_singular_value():
+    """A layer whose raw weight is scaled up still acts with spectral norm ~1 once power iteration converges."""
+    torch.manual_seed(0)
+    disc = Discriminator(tiny()).train()
+    conv = disc.blocks[1].conv1  # (2w, w, 3) conv, reshaped to a (2w, 3w) matrix by spectral_norm
+    with torch.no_grad():  # add a dominant direction of singular value ~6, so that power iteration converges fast
+        w = conv.parametrizations.weight.original
+        u, v = torch.randn(w.shape[0]), torch.randn(w[0].numel())
+        w.add_(6.0 * torch.outer(u / u.norm(), v / v.norm()).view_as(w))
+    for _ in range(30):  # every access in training mode runs one power iteration
+        _ = conv.weight
+    conv.eval()
+    sigma = torch.linalg.matrix_norm(conv.weight.detach().reshape(conv.weight.shape[0], -1), ord=2)
+    assert sigma == pytest.approx(1.0, abs=1e-3)
+    raw = torch.linalg.matrix_norm(conv.parametrizations.weight.original.detach().reshape(conv.weight.shape[0], -1),
+                                   ord=2)
+    assert raw > 5.0
+
+
+@pytest.mark.parametrize("switch", [dict(use_aam=False), dict(use_attention=False), dict(residual=True),
+                                    dict(residual=False), dict(use_aam=False, use_attention=False, residual=True)])
+def test_ablation_switches_build_and_run(switch: dict):
+    torch.manual_seed(0)
+    cfg = tiny(**switch)
+    model = CVAE(cfg)
+    has_attention = any(type(m).__name__ == "Attention" for m in model.modules())
+    assert has_attention == cfg.use_attention
+    aam = [m for m in model.modules() if type(m).__name__ == "ActionAdaptiveModulation"]
+    assert aam and all(m.enabled == cfg.use_aam for m in aam)
+    assert (model.decoder.residual_scale is not None) == cfg.residual
+    series, mask = batch(32, "predict:10")
+    action, style = labels([0, 1, 2], [0, 1, 2])
+    out = model(series, mask, action, style, base=series.clone())
+    loss = sum(o.abs().mean() for o in out["rec"] + out["gen"]) + out["prior"][0].pow(2).mean()
+    loss.backward()
+    grads = [p.grad for p in model.parameters()]
+    assert all(g is not None and torch.isfinite(g).all() for g in grads)
+    sample = model.sample(series, mask, action, style, base=series.clone())
+    assert sample.shape == series.shape and torch.isfinite(sample).all()
+
+
+def test_labels_modulate_only_with_aam():
+    """Action/style labels reach the decoder through AAM; with AAM off the output ignores them."""
+    series, mask = batch(32, "predict:10")
+    outs = {}
+    for use_aam in (True, False):
+        torch.manual_seed(0)
+        model = CVAE(tiny(use_aam=use_aam)).eval()
+        with torch.no_grad():  # a fresh model's AAM starts near identity; push it so labels matter visibly
+            for m in model.modules():
+                if type(m).__name__ == "ActionAdaptiveModulation" and m.enabled:
+                    m.gamma.parametrizations.weight.original.normal_()
+        outs[use_aam] = [model.sample(series, mask, *labels([a] * B, [0] * B),
+                                      generator=torch.Generator().manual_seed(0)) for a in (0, 5)]
+    assert not torch.allclose(*outs[True])
+    assert torch.equal(*outs[False])
+
+
+def test_same_seed_same_samples():
+    torch.manual_seed(0)
+    model = CVAE(tiny()).eval()
+    series, mask = batch(32, "inbetween:5:20")
+    run = lambda seed, temperature=1.0: model.sample(series, mask, generator=torch.Generator().manual_seed(seed),
+                                                     temperature=temperature)
+    assert torch.equal(run(7), run(7))
+    assert not torch.allclose(run(7), run(8))
+    # temperature 0 is the prior mean: the seed no longer matters
+    assert torch.equal(run(7, 0.0), run(8, 0.0))
+    # and the same seed builds the same network
+    torch.manual_seed(0)
+    again = CVAE(tiny()).eval()
+    same = again.sample(series, mask, generator=torch.Generator().manual_seed(7))
+    assert torch.equal(same, run(7))
+
+
+def test_discriminator_and_classifier_shapes():
+    torch.manual_seed(0)
+    cfg = tiny()
+    disc, cls = Discriminator(cfg), ActionClassifier(cfg, cfg.num_actions)
+    series, _ = batch(32)
+    action, style = labels([0, -1, 8], [1, 2, -1])
+    feats = disc.features(series, action, style)
+    assert [tuple(f.shape) for f in feats] == [(B, 16, 32), (B, 32, 16), (B, 32, 8), (B, 32, 4), (B, 4)]
+    assert disc(series, action, style).shape == (B, 32 // 8)
+    assert cls(series).shape == (B, 9)
+    assert cls.embed(series).shape == (B, 32)
+
+
+def test_one_hot_minus_one_is_no_label():
+    oh = one_hot(torch.tensor([2, -1, 0]), 4, 3, torch.device("cpu"))
+    assert oh.tolist() == [[0, 0, 1, 0], [0, 0, 0, 0], [1, 0, 0, 0]]
+    assert one_hot(None, 4, 2, torch.device("cpu")).abs().sum() == 0
+    assert one_hot(torch.tensor([0, 1]), 0, 2, torch.device("cpu")).shape == (2, 0)
+
+
+def test_window_must_divide_by_eight():
+    with pytest.raises(ValueError, match="divisible by 8"):
+        replace(tiny(), window=30).__post_init__()
+    with pytest.raises(ValueError, match="divisible by 8"):
+        ModelConfig(window=36)

@@ -1,0 +1,248 @@
+"""The synthesis API (`motionsynth.synthesize`) on the shipped CMU-Mocap checkpoint.
+
+The inputs are motions the model first generates itself (so these tests need no data) except where a test says
+it reads the shared data. What a sample looks like depends on how far the shipped model is trained, so these
+tests check the contract (shapes, rates, given entries kept bit for bit, reproducibility, independent samples,
+continuity across windows, clear refusals), not the quality.
+"""
+
+import threading
+
+import numpy as np
+import pytest
+
+from motionsynth.errors import CheckpointError, SynthesisError
+from motionsynth.masks import MaskError, parse_mask
+from motionsynth.motion import Motion
+from motionsynth.skeleton import SkeletonError
+from motionsynth.synthesize import SHIPPED, Cancelled, load
+
+pytestmark = pytest.mark.skipif(not (SHIPPED["cmu"] / "model.safetensors").is_file(),
+                                reason=f"the shipped CMU checkpoint is missing from {SHIPPED['cmu']} "
+                                       "(run scripts/ship_checkpoint.py RUN_DIR --name cmu)")
+
+T = 96  # longer than the 64-frame window of the CPU preset, so every task also runs window by window
+
+
+@pytest.fixture(scope="module")
+def synth():
+    return load()
+
+
+@pytest.fixture(scope="module")
+def clip(synth) -> Motion:
+    """A 96-frame motion on the model's skeleton and rate (the model's own walking, seed 123)."""
+    return synth.generate("walking", frames=T, samples=1, seed=123)[0]
+
+
+def stack(samples) -> np.ndarray:
+    return np.stack([m.positions for m in samples])
+
+
+# ---------------------------------------------------------------------------------------------- the model
+def test_shipped_model_facts(synth):
+    assert synth.skeleton.name == "cmu38" and synth.skeleton.num_joints == 38
+    assert synth.fps == 60.0 and synth.window % 8 == 0
+    assert "walking" in synth.actions and synth.styles == []
+    assert synth.licence["commercial_use"] is True
+    assert "mocap.cs.cmu.edu" in synth.licence["acknowledgement"]
+    # A shipped record keeps what inference needs and drops the training state.
+    assert {"config", "skeleton", "representation", "labels", "fps", "step", "training_command"} <= set(synth.record)
+    assert not {"rng_numpy", "history_tail"} & set(synth.record)
+    assert not (SHIPPED["cmu"] / "train.safetensors").exists()
+
+
+def test_shipped_name_and_path_load_the_same_weights(synth):
+    other = load(SHIPPED["cmu"])
+    a = synth.generate("walking", frames=16, samples=1, seed=5)[0].positions
+    b = other.generate("walking", frames=16, samples=1, seed=5)[0].positions
+    assert np.array_equal(a, b)
+
+
+def test_missing_checkpoint_is_refused(tmp_path):
+    with pytest.raises(CheckpointError, match="does not exist"):
+        load(tmp_path / "nowhere")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(CheckpointError, match="not a motionsynth checkpoint"):
+        load(tmp_path / "empty")
+
+
+# ---------------------------------------------------------------------------------------------- every task
+TASKS = {
+    "complete predict spec": lambda s, c: s.complete(c, "predict:30", action="walking", samples=3, seed=1),
+    "inbetween": lambda s, c: s.inbetween(c, start=20, gap=40, samples=3, seed=1),
+    "keyframes": lambda s, c: s.keyframes(c, every=16, samples=3, seed=1),
+    "repair left arm 20-70": lambda s, c: s.repair_joints(c, ["left_arm"], frames=slice(20, 70), samples=3, seed=1),
+    "random recovery": lambda s, c: s.complete(c, "random:0.6:seed=4", samples=3, seed=1),
+    "mixed mask": lambda s, c: s.complete(c, "predict:50+joints:right_leg", action="soccer", samples=3, seed=1),
+}
+
+
+@pytest.mark.parametrize("task", sorted(TASKS))
+def test_every_task_returns_k_motions_with_given_entries_unchanged(synth, clip, task):
+    out = TASKS[task](synth, clip)
+    assert len(out) == 3
+    for k, m in enumerate(out):
+        assert isinstance(m, Motion) and m.positions.shape == (T, 38, 3) and m.positions.dtype == np.float32
+        assert m.fps == synth.fps and m.skeleton is synth.skeleton
+        assert np.isfinite(m.positions).all()
+        mask = m.extras["mask"]
+        assert mask.shape == (T, 38) and mask.any() and not mask.all()
+        assert np.array_equal(m.positions[mask], clip.positions[mask])  # bit for bit, not approximately
+        assert m.extras["sample"] == k
+
+
+def test_predict_extends_the_clip_and_keeps_it(synth, clip):
+    out = synth.predict(clip[:25], frames=50, samples=2, seed=0)
+    assert [m.num_frames for m in out] == [75, 75]
+    for m in out:
+        assert np.array_equal(m.positions[:25], clip.positions[:25])
+        assert m.extras["mask"][:25].all() and not m.extras["mask"][25:].any()
+    back = synth.predict(clip[50:], frames=20, backward=True, samples=1, seed=0)[0]
+    assert back.num_frames == T - 50 + 20 and np.array_equal(back.positions[20:], clip.positions[50:])
+
+
+def test_generate_lengths(synth):
+    assert synth.generate("running", samples=1, seed=0)[0].num_frames == synth.window
+    assert synth.generate("running", seconds=2.0, samples=1, seed=0)[0].num_frames == 120
+    assert synth.generate(None, frames=10, samples=1, seed=0)[0].num_frames == 10  # shorter than a window
+
+
+def test_array_input_and_mask_array(synth, clip):
+    mask = parse_mask("inbetween:10:30", T, synth.skeleton)
+    out = synth.complete(clip.positions, mask, samples=1, seed=0)[0]
+    assert np.array_equal(out.positions[mask], clip.positions[mask])
+    frames_only = mask.all(axis=1)  # a (T,) mask of whole frames works too
+    out2 = synth.complete(clip.positions, frames_only, samples=1, seed=0)[0]
+    assert np.array_equal(out2.positions, out.positions)
+
+
+def test_missing_entries_are_never_read(synth, clip):
+    """NaN where the mask says "missing" is fine and gives the same result as any other filler."""
+    mask = parse_mask("predict:40", T, synth.skeleton)
+    holes = np.where(mask[..., None], clip.positions, np.nan)
+    a = synth.complete(holes, mask, samples=2, seed=3)
+    b = synth.complete(np.where(mask[..., None], clip.positions, 7.0), mask, samples=2, seed=3)
+    assert np.array_equal(stack(a), stack(b))
+
+
+def test_motion_at_another_rate_is_resampled_with_its_mask(synth, clip):
+    """A 120 fps motion with a mask array at 120 fps: both go to the model's 60 fps (every 2nd frame)."""
+    fast = Motion(np.repeat(clip.positions, 2, axis=0), synth.skeleton, 120.0)
+    mask120 = parse_mask("predict:60", fast.num_frames, synth.skeleton)  # the first 0.5 s
+    out = synth.complete(fast, mask120, samples=1, seed=0)[0]
+    assert out.num_frames == T and out.fps == 60.0
+    assert out.extras["mask"][:30].all() and not out.extras["mask"][30:].any()
+    assert np.array_equal(out.positions[:30], clip.positions[:30])
+
+
+# ---------------------------------------------------------------------------------------------- randomness
+def test_same_seed_same_samples_other_seed_other_samples(synth, clip):
+    a = stack(synth.complete(clip, "inbetween:20:40", samples=3, seed=11))
+    b = stack(synth.complete(clip, "inbetween:20:40", samples=3, seed=11))
+    c = stack(synth.complete(clip, "inbetween:20:40", samples=3, seed=12))
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+@pytest.mark.parametrize("how", ["generate", "predict"])
+def test_k_samples_differ_where_nothing_was_given(synth, clip, how):
+    """Each sample draws its own latent code. How far apart the samples are depends on training (the diversity
+    benchmark measures it); here every pair must differ on the synthesised entries and agree on the given."""
+    if how == "generate":
+        out, given = synth.generate("walking", frames=T, samples=4, seed=2), np.zeros((T, 38), bool)
+    else:
+        out = synth.predict(clip[:25], frames=T - 25, samples=4, seed=2)
+        given = out[0].extras["mask"]
+    P = stack(out)
+    for i in range(4):
+        for j in range(i + 1, 4):
+            assert np.abs(P[i] - P[j])[~given].max() > 1e-5, f"samples {i} and {j} are the same"
+            assert np.array_equal(P[i][given], P[j][given])
+
+
+def test_temperature_zero_gives_one_motion(synth, clip):
+    out = stack(synth.complete(clip, "predict:30", samples=3, seed=0, temperature=0.0))
+    assert np.array_equal(out[0], out[1]) and np.array_equal(out[1], out[2])
+
+
+# ---------------------------------------------------------------------------------------------- long clips
+def test_sixty_seconds_have_no_seams(synth):
+    """A 60-second motion generated window by window is continuous across the windows.
+
+    Window i > 0 is conditioned on the last ``context`` frames of window i - 1 and synthesises from frame
+    b = start_i + context on. Measured: the velocity jump at b, ``|(p[b] - p[b-1]) - (p[b-1] - p[b-2])|``
+    averaged over joints (metres per frame), at every boundary, against the clip's own median per-frame joint
+    speed ``|p[t+1] - p[t]|`` (averaged over joints). A seam shows as a jump much larger than the motion's
+    own frame-to-frame change; below 1 mm per frame (6 cm/s at 60 fps) nothing can be seen, so that is
+    the floor for a motion that barely moves.
+    """
+    frames = int(60 * synth.fps)
+    windows = []
+    m = synth.generate("walking", frames=frames, samples=1, seed=0,
+                       progress=lambda done, total: windows.append((done, total)))[0]
+    assert m.num_frames == frames == 3600
+    starts = synth._windows(frames)
+    assert len(windows) == len(starts) > 50 and windows[-1] == (len(starts), len(starts))
+    p = m.positions.astype(np.float64)
+    v = np.diff(p, axis=0)  # v[t] = p[t + 1] - p[t]
+    speed = np.linalg.norm(v, axis=-1).mean(axis=1)
+    b = np.array([s + synth.context for s in starts[1:]])
+    jump = np.linalg.norm(v[b - 1] - v[b - 2], axis=-1).mean(axis=1)
+    limit = max(3.0 * np.median(speed), 1e-3)
+    assert jump.max() <= limit, (f"worst seam: a velocity jump of {jump.max() * 1000:.2f} mm/frame at frame "
+                                 f"{b[jump.argmax()]}; the clip's median joint speed is "
+                                 f"{np.median(speed) * 1000:.2f} mm/frame")
+
+
+def test_cancel_stops_between_windows(synth):
+    cancel = threading.Event()
+    seen = []
+
+    def progress(done, total):
+        seen.append(done)
+        cancel.set()
+
+    with pytest.raises(Cancelled):
+        synth.generate("walking", frames=400, samples=1, seed=0, progress=progress, cancel=cancel)
+    assert seen == [1]
+
+
+# ---------------------------------------------------------------------------------------------- refusals
+def test_wrong_skeleton_array_is_refused(synth):
+    with pytest.raises(SynthesisError, match=r"shape \(T, 38, 3\) for skeleton 'cmu38', got \(50, 21, 3\)"):
+        synth.complete(np.zeros((50, 21, 3), np.float32), "predict:10")
+
+
+def test_bandai_motion_on_the_cmu_model_is_refused(synth, data_root):
+    from motionsynth.formats import load as load_motion
+
+    bandai = load_motion(data_root / "bandai_namco_2/data/dataset-2_walk_normal_007.bvh")
+    with pytest.raises(SynthesisError, match="wants skeleton 'cmu38'.*'bandai21' \\(21 joints\\)"):
+        synth.complete(bandai, "predict:10")
+
+
+def test_unknown_labels_are_refused_with_the_known_ones(synth, clip):
+    with pytest.raises(SynthesisError, match="unknown action 'flying'; this checkpoint knows: basketball.*walking"):
+        synth.generate("flying", samples=1)
+    with pytest.raises(SynthesisError, match="unknown style 'elderly'.*no style labels"):
+        synth.complete(clip, "predict:10", style="elderly")
+
+
+def test_bad_requests_are_refused(synth, clip):
+    with pytest.raises(MaskError, match="96-frame clip"):
+        synth.complete(clip, "predict:300")
+    with pytest.raises(MaskError):
+        synth.complete(clip, "predcit:3")
+    with pytest.raises(SkeletonError, match="tail"):
+        synth.complete(clip, "joints:tail")
+    with pytest.raises(SynthesisError, match="samples must be between 1 and 1000"):
+        synth.complete(clip, "predict:10", samples=0)
+    with pytest.raises(SynthesisError, match="frames to predict"):
+        synth.predict(clip, frames=0)
+    with pytest.raises(SynthesisError, match="gap"):
+        synth.inbetween(clip, start=0, gap=10)
+    with pytest.raises(SynthesisError, match="NaN .* frame 3"):
+        bad = clip.positions.copy()
+        bad[3, 5] = np.nan
+        synth.complete(bad, "full")

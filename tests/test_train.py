@@ -1,0 +1,404 @@
+"""Training on real CMU data with a tiny network: overfitting one batch, exact resumption (in process and through
+the CLI after SIGKILL), checkpoint failure modes, and DDP over two gloo processes against one process."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from motionsynth import checkpoint as ckpt
+from motionsynth.config import Config, preset
+from motionsynth.errors import CheckpointError
+from motionsynth.train import Data, Dist, Trainer, prepare_data, resolve_fps
+
+pytestmark = pytest.mark.slow  # every test reads the whole CMU training set (once per module)
+
+REPO = Path(__file__).resolve().parents[1]
+STATE_KEYS = ("model", "disc", "disc_rec", "classifier")
+
+
+def tiny_config(**train) -> Config:
+    """preset('cpu') shrunk to seconds: T=32, widths 16/32, latent 8, discriminators of width 16, batch 8."""
+    cfg = preset("cpu")
+    cfg.model = replace(cfg.model, window=32, widths=(16, 32), latent_channels=8, disc_width=16)
+    cfg.train = replace(cfg.train, batch_size=8, **train)
+    return resolve_fps(cfg)
+
+
+@pytest.fixture(scope="module")
+def data(data_root: Path) -> Data:
+    return prepare_data(tiny_config(), data_root, verbose=False)
+
+
+def run_steps(trainer: Trainer, n: int) -> list[dict[str, float]]:
+    return [trainer.train_step(trainer.next_batch()) for _ in range(n)]
+
+
+def states(trainer: Trainer) -> dict[str, torch.Tensor]:
+    """Every weight and buffer of every network, and the optimisers' moments, by name."""
+    out = {}
+    for name in STATE_KEYS:
+        module = getattr(trainer, name)
+        if module is not None:
+            out.update({f"{name}.{k}": v.detach().clone() for k, v in module.state_dict().items()})
+    for name in ("opt_g", "opt_d"):
+        opt = getattr(trainer, name)
+        if opt is not None:
+            for pid, st in opt.state_dict()["state"].items():
+                out.update({f"{name}.{pid}.{k}": torch.as_tensor(v).clone() for k, v in st.items()})
+    return out
+
+
+# ------------------------------------------------------------------------------------------------ learning
+def test_one_batch_overfit(data: Data):
+    """The same 8 real windows 80 times: the appearance losses of both paths fall by more than 10x.
+
+    The non-residual network (the paper's decoder) with a high learning rate and no discriminators: a residual
+    model starts at the interpolation baseline already (about 0.035 here), which leaves little to overfit."""
+    cfg = tiny_config(w_adversarial=0.0, lr=1e-2)
+    cfg.model.residual = False
+    trainer = Trainer(cfg, data)
+    batch = trainer.next_batch()
+    logs = [trainer.train_step(batch) for _ in range(80)]
+    first, last = logs[0], logs[-1]
+    for key in ("app_rec", "app_gen"):
+        print(f"{key}: {first[key]:.4f} -> {last[key]:.4f} ({first[key] / last[key]:.1f}x)")
+        assert first[key] / last[key] > 10.0
+    assert all(np.isfinite(v) for entry in logs for v in entry.values())
+    assert trainer.step == 80
+
+
+def test_train_step_logs_every_loss(data: Data):
+    trainer = Trainer(tiny_config(), data)
+    logs = trainer.train_step(trainer.next_batch())
+    assert set(logs) == {"app_rec", "kl_rec", "app_gen", "kl_gen", "adv", "fm", "cls_g", "d", "d_rec", "cls_real",
+                         "total"}
+    tc = trainer.cfg.train
+    expected = (tc.w_appearance * (logs["app_rec"] + logs["app_gen"]) + tc.w_kl * (logs["kl_rec"] + logs["kl_gen"])
+                + tc.w_adversarial * logs["adv"] + tc.w_feature_matching * logs["fm"] + tc.w_classifier * logs["cls_g"])
+    assert logs["total"] == pytest.approx(expected, rel=1e-5)
+    one_branch = Trainer(tiny_config(two_branch=False, w_adversarial=0.0), data)
+    assert set(one_branch.train_step(one_branch.next_batch())) == {"app_rec", "kl_rec", "kl_gen", "total"}
+
+
+# ------------------------------------------------------------------------------------------------ resumption
+def test_resume_reproduces_the_uninterrupted_run_exactly(data: Data, tmp_path: Path):
+    # A: 6 steps, validated and checkpointed after step 3 (as the training loop does)
+    a = Trainer(tiny_config(), data)
+    first_a = run_steps(a, 3)
+    a.validate(max_windows=8)
+    a.save(tmp_path / "a")
+    rest_a = run_steps(a, 3)
+    # B: 3 steps and a checkpoint, then the process "dies"
+    b = Trainer(tiny_config(), data)
+    assert run_steps(b, 3) == first_a
+    b.save(tmp_path / "b")
+    del b
+    # C: a fresh trainer with other initial weights and random streams, resumed from B's checkpoint
+    c = Trainer(tiny_config(seed=123), data)
+    torch.manual_seed(999)
+    c.resume(tmp_path / "b")
+    assert c.step == 3
+    rest_c = run_steps(c, 3)
+    assert rest_c == rest_a  # every loss of every step, bit for bit
+    sa, sc = states(a), states(c)
+    assert sa.keys() == sc.keys() and len(sa) > 100
+    assert all(torch.equal(sa[k], sc[k]) for k in sa), [k for k in sa if not torch.equal(sa[k], sc[k])][:5]
+
+
+def test_save_writes_atomically_and_prunes(data: Data, tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    cfg = tiny_config(keep_checkpoints=2)
+    trainer = Trainer(cfg, data)
+    run = tmp_path / "run"
+    for _ in range(3):
+        run_steps(trainer, 1)
+        trainer.save(run)
+    assert sorted(p.name for p in run.iterdir()) == ["latest", "step-0000002", "step-0000003"]
+    assert (run / "latest").read_text().strip() == "step-0000003"
+    assert sorted(p.name for p in (run / "step-0000003").iterdir()) == [ckpt.RECORD_FILE, ckpt.MODEL_FILE,
+                                                                       ckpt.TRAIN_FILE]
+    record = ckpt.load_record(run)
+    assert record["step"] == 3 and record["window"] == 32 and record["skeleton"]["name"] == "cmu38"
+    assert record["labels"]["action"] == data.labels["action"]
+
+    # a crash half-way through writing the next checkpoint (disk full) leaves the last one named and intact
+    run_steps(trainer, 1)
+    real_save = ckpt.save_file
+
+    def crash_after_half(tensors, path, *args, **kw):
+        real_save(tensors, path, *args, **kw)
+        Path(path).write_bytes(Path(path).read_bytes()[:100])
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(ckpt, "save_file", crash_after_half)
+    with pytest.raises(OSError, match="No space"):
+        trainer.save(run)
+    monkeypatch.undo()
+    assert sorted(p.name for p in run.iterdir()) == ["latest", "step-0000002", "step-0000003"]  # no temp folder left
+    assert ckpt.load_record(run)["step"] == 3
+    assert ckpt.load_tensors(run) and ckpt.load_tensors(run, ckpt.TRAIN_FILE)
+
+
+# ------------------------------------------------------------------------------------------------ bad checkpoints
+@pytest.fixture
+def saved(data: Data, tmp_path: Path) -> Path:
+    trainer = Trainer(tiny_config(), data)
+    run_steps(trainer, 1)
+    return trainer.save(tmp_path / "run")
+
+
+def resume_into_fresh_trainer(data: Data, where: Path) -> None:
+    Trainer(tiny_config(), data).resume(where)
+
+
+def test_truncated_weights_are_a_checkpoint_error(data: Data, saved: Path):
+    path = saved / ckpt.MODEL_FILE
+    whole = path.read_bytes()
+    for size in (len(whole) // 2, 5):  # cut in the tensor data, then inside the 8-byte header length
+        path.write_bytes(whole[:size])
+        with pytest.raises(CheckpointError, match="corrupt or truncated") as err:
+            resume_into_fresh_trainer(data, saved.parent)
+        assert str(path) in str(err.value)
+    train_path = saved / ckpt.TRAIN_FILE
+    train_path.write_bytes(train_path.read_bytes()[:-1000])
+    with pytest.raises(CheckpointError, match="corrupt or truncated") as err:
+        ckpt.load_tensors(saved, ckpt.TRAIN_FILE)
+    assert str(train_path) in str(err.value)
+
+
+def test_corrupt_record_is_a_checkpoint_error(data: Data, saved: Path):
+    path = saved / ckpt.RECORD_FILE
+    path.write_text(path.read_text()[:200])
+    with pytest.raises(CheckpointError, match="corrupt or truncated") as err:
+        resume_into_fresh_trainer(data, saved.parent)
+    assert str(path) in str(err.value)
+    path.write_bytes(b"\xff\xfe\x00garbage")
+    with pytest.raises(CheckpointError, match="corrupt or truncated"):
+        ckpt.load_record(saved)
+    path.write_text(json.dumps({"hello": 1}))
+    with pytest.raises(CheckpointError, match="not a motionsynth-checkpoint record") as err:
+        ckpt.load_record(saved)
+    assert str(path) in str(err.value)
+
+
+def test_unknown_version_is_a_checkpoint_error(data: Data, saved: Path):
+    path = saved / ckpt.RECORD_FILE
+    record = json.loads(path.read_text())
+    record["version"] = 99
+    path.write_text(json.dumps(record))
+    with pytest.raises(CheckpointError, match="version 99 is unknown") as err:
+        resume_into_fresh_trainer(data, saved)
+    assert str(saved) in str(err.value)
+
+
+def test_checkpoint_for_another_skeleton_is_a_checkpoint_error(data: Data, data_root: Path, saved: Path):
+    from motionsynth.formats import load
+
+    bvh = sorted((data_root / "bandai_namco_2" / "data").glob("*.bvh"))[0]
+    other = load(bvh).skeleton
+    path = saved / ckpt.RECORD_FILE
+    record = json.loads(path.read_text())
+    record["skeleton"] = other.to_dict()
+    path.write_text(json.dumps(record))
+    with pytest.raises(CheckpointError, match="trained on skeleton") as err:
+        resume_into_fresh_trainer(data, saved)
+    message = str(err.value)
+    assert str(saved) in message and "cmu38" in message and f"{other.num_joints} joints" in message
+
+
+def test_weights_of_another_size_are_a_checkpoint_error(data: Data, saved: Path):
+    cfg = tiny_config()
+    cfg.model.widths = (24, 48)
+    with pytest.raises(CheckpointError, match="do not fit the network") as err:
+        Trainer(cfg, data).resume(saved)
+    assert str(saved) in str(err.value)
+
+
+def test_missing_pieces_are_checkpoint_errors(data: Data, saved: Path, tmp_path: Path):
+    (saved / ckpt.TRAIN_FILE).unlink()
+    with pytest.raises(CheckpointError, match=f"{ckpt.TRAIN_FILE} is missing"):
+        resume_into_fresh_trainer(data, saved)
+    with pytest.raises(CheckpointError, match="does not exist"):
+        ckpt.resolve(tmp_path / "nowhere")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(CheckpointError, match="is not a motionsynth checkpoint"):
+        ckpt.resolve(tmp_path / "empty")
+    (saved.parent / "latest").write_text("step-0009999\n")
+    with pytest.raises(CheckpointError, match="step-0009999 does not exist"):
+        ckpt.resolve(saved.parent)
+
+
+# ------------------------------------------------------------------------------------------------ the CLI
+@pytest.fixture(scope="module")
+def small_root(data_root: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A data root holding a few real CMU clips (symlinks), so that each CLI run loads in a moment."""
+    root = tmp_path_factory.mktemp("cmu_subset")
+    files = {"train": ["walking/walking_1.txt", "walking/walking_2.txt", "running/running_1.txt"],
+             "test": ["walking/walking_1.txt", "running/running_1.txt"]}
+    for split, names in files.items():
+        for name in names:
+            dst = root / "cmu_mocap" / split / name
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            dst.symlink_to(data_root / "cmu_mocap" / split / name)
+    return root
+
+
+def cli_train(root: Path, out: Path, *extra: str, launcher: list[str] | None = None) -> list[str]:
+    args = ["train", "--data", "cmu", "--data-root", str(root), "--preset", "cpu", "--batch-size", "8",
+            "--checkpoint-every", "2", "--out", str(out), *extra]
+    return (launcher or [sys.executable]) + ["-m", "motionsynth"] + args
+
+
+ENV = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONPATH": str(REPO / "src")}
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(small_root: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A CLI run of 6 steps that nobody interrupts (checkpoints at 2, 4 and 6 all kept)."""
+    out = tmp_path_factory.mktemp("uninterrupted") / "run"
+    done = subprocess.run(cli_train(small_root, out, "--steps", "6", "--keep-checkpoints", "5"), env=ENV,
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert sorted(p.name for p in out.glob("step-*")) == ["step-0000002", "step-0000004", "step-0000006"]
+    return out
+
+
+def all_tensors(folder: Path) -> dict[str, torch.Tensor]:
+    return {**ckpt.load_tensors(folder), **ckpt.load_tensors(folder, ckpt.TRAIN_FILE)}
+
+
+def test_cli_killed_then_resumed_matches_the_uninterrupted_run(small_root: Path, uninterrupted: Path,
+                                                               tmp_path: Path):
+    out = tmp_path / "run"
+    proc = subprocess.Popen(cli_train(small_root, out, "--steps", "6"), env=ENV, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT)
+    deadline = time.time() + 300
+    while not (out / "latest").exists():
+        assert proc.poll() is None, proc.stdout.read().decode()
+        assert time.time() < deadline, "no checkpoint within 300 s"
+        time.sleep(0.01)
+    assert proc.poll() is None  # still training when killed
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    proc.stdout.close()
+    assert proc.returncode == -signal.SIGKILL
+    # whatever the moment of death, `latest` names a whole checkpoint, and so does every visible step folder
+    killed_at = ckpt.load_record(out)["step"]
+    assert killed_at in (2, 4)
+    for folder in out.glob("step-*"):
+        assert ckpt.load_record(folder)["step"] == int(folder.name[5:])
+        assert all_tensors(folder)
+
+    done = subprocess.run(cli_train(small_root, out, "--steps", "6", "--resume"), env=ENV, capture_output=True,
+                          text=True, timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert f"resumed {out} at step {killed_at}" in done.stdout
+    assert "finished at step 6" in done.stdout
+    assert (out / "latest").read_text().strip() == "step-0000006"
+    resumed, reference = all_tensors(out / "step-0000006"), all_tensors(uninterrupted / "step-0000006")
+    assert resumed.keys() == reference.keys()
+    assert all(torch.equal(resumed[k], reference[k]) for k in reference), "resumed run differs from uninterrupted"
+
+
+def test_cli_resume_with_nothing_to_resume_starts_afresh(small_root: Path, tmp_path: Path):
+    """--resume on an empty run folder trains from step 0 (and says so)."""
+    out = tmp_path / "run"
+    done = subprocess.run(cli_train(small_root, out, "--steps", "1", "--resume"), env=ENV, capture_output=True,
+                          text=True, timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "nothing to resume" in done.stdout and ckpt.load_record(out)["step"] == 1
+
+
+def test_cli_resume_from_a_corrupt_checkpoint_is_one_clear_line(small_root: Path, uninterrupted: Path,
+                                                              tmp_path: Path):
+    import shutil
+
+    out = tmp_path / "run"
+    shutil.copytree(uninterrupted, out)
+    model = out / "step-0000006" / ckpt.MODEL_FILE
+    model.write_bytes(model.read_bytes()[:1000])
+    done = subprocess.run(cli_train(small_root, out, "--steps", "8", "--resume"), env=ENV, capture_output=True,
+                          text=True, timeout=600)
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert "Traceback" not in done.stderr
+    assert f"{model} is corrupt or truncated" in done.stderr
+
+
+# ------------------------------------------------------------------------------------------------ DDP
+def _ddp_worker(rank: int, world: int, cfg: dict, data: Data, steps: int, folder: str) -> None:
+    """One gloo rank: ``steps`` training steps, then its losses and every weight saved to ``folder``."""
+    import torch.distributed as dist
+
+    torch.set_num_threads(1)
+    dist.init_process_group("gloo", init_method=f"file://{folder}/rendezvous", rank=rank, world_size=world)
+    try:
+        trainer = Trainer(Config.from_dict(cfg), data, "cpu", Dist(rank, world, rank))
+        losses = run_steps(trainer, steps)
+        torch.save({"losses": losses, "states": states(trainer)}, f"{folder}/rank{rank}.pt")
+    finally:
+        dist.destroy_process_group()
+
+
+def test_ddp_two_gloo_processes_match_one_process(data: Data, tmp_path: Path):
+    """2 ranks x 4 windows == 1 process x 8 windows: same weights on both ranks, same losses as one process.
+
+    Measured on 2 CPU cores: losses agree to 2e-7 relative (float summation order), weights to 5e-6."""
+    import torch.multiprocessing as mp
+
+    steps = 4
+    cfg = tiny_config()
+    mp.spawn(_ddp_worker, args=(2, cfg.to_dict(), data, steps, str(tmp_path)), nprocs=2, join=True)
+    r0, r1 = (torch.load(tmp_path / f"rank{r}.pt") for r in (0, 1))
+    # both ranks hold identical networks (and optimiser moments): gradients were averaged, not kept per rank
+    assert r0["states"].keys() == r1["states"].keys()
+    assert all(torch.equal(r0["states"][k], r1["states"][k]) for k in r0["states"])
+    assert r0["losses"] == r1["losses"]  # the logged losses are all-reduced
+
+    single = Trainer(tiny_config(), data)
+    reference = run_steps(single, steps)
+    worst = max(abs(d[k] - r[k]) / max(abs(r[k]), 1e-3) for d, r in zip(r0["losses"], reference) for k in r)
+    print(f"DDP vs one process: worst relative loss difference {worst:.2e}")
+    for ddp_logs, ref_logs in zip(r0["losses"], reference):
+        assert ddp_logs.keys() == ref_logs.keys()
+        for k in ref_logs:
+            assert ddp_logs[k] == pytest.approx(ref_logs[k], rel=1e-4, abs=1e-6), (k, ddp_logs[k], ref_logs[k])
+    ref_states = states(single)
+    weights = [k for k in ref_states if not k.startswith("opt_")]
+    diff = max((r0["states"][k].float() - ref_states[k].float()).abs().max().item() for k in weights)
+    print(f"DDP vs one process: largest weight difference {diff:.2e}")
+    assert diff < 1e-4
+
+
+def test_torchrun_cli_matches_one_process(small_root: Path, uninterrupted: Path, tmp_path: Path):
+    """`torchrun --nproc-per-node 2 -m motionsynth train`: rank 0 alone writes the run, whose weights after two
+    steps match the one-process CLI run's (global batch 8 in both)."""
+    torchrun = Path(sys.executable).with_name("torchrun")
+    if not torchrun.exists():
+        pytest.skip(f"{torchrun} not installed")
+    out = tmp_path / "run"
+    launcher = [str(torchrun), "--standalone", "--nproc-per-node", "2"]  # + "-m motionsynth train ..."
+    done = subprocess.run(cli_train(small_root, out, "--steps", "2", launcher=launcher), env=ENV,
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.stdout.count("finished at step 2") == 2  # both ranks ran to the end
+    assert sorted(p.name for p in out.glob("step-*")) == ["step-0000002"]
+    log = [json.loads(line) for line in (out / "log.jsonl").read_text().splitlines()]
+    ref_log = [json.loads(line) for line in (uninterrupted / "log.jsonl").read_text().splitlines()]
+    first, ref_first = log[0], ref_log[0]
+    assert first["step"] == ref_first["step"] == 1
+    for k, v in ref_first.items():
+        if k not in ("step", "time", "sec_per_step"):
+            assert first[k] == pytest.approx(v, rel=1e-4, abs=1e-6), k
+    ddp_w, ref_w = ckpt.load_tensors(out), ckpt.load_tensors(uninterrupted / "step-0000002")
+    assert ddp_w.keys() == ref_w.keys()
+    assert max((ddp_w[k] - ref_w[k]).abs().max().item() for k in ref_w) < 1e-4
