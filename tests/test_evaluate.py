@@ -176,6 +176,20 @@ def test_cmu_predict_windows_are_reproducible_and_listed(data_root, cmu_ckpt):
     assert "1000/417ms" in text and "loader units" in text and "NOT" in text  # both labels, units, partial data
 
 
+def test_lafan_framing_faces_the_hips_along_x_and_centres_the_root():
+    rng = np.random.default_rng(0)
+    w = rng.normal(size=(5, 12, 4, 3)).astype(np.float32)
+    c = ev._canonicalize(w, root=0, hips=(1, 2), frame=9)
+    hip = c[:, 9, 1] - c[:, 9, 2]
+    np.testing.assert_allclose(hip[:, 2], 0.0, atol=1e-5)  # left hip straight along +X of the right one
+    assert (hip[:, 0] > 0).all()
+    np.testing.assert_allclose(c[:, :, 0, [0, 2]].mean(axis=1), 0.0, atol=1e-5)
+    dist = lambda x: np.linalg.norm(x[:, :, 1] - x[:, :, 3], axis=-1)
+    np.testing.assert_allclose(dist(c), dist(w), atol=1e-5)  # a rigid motion
+    moved = ev._canonicalize(w + 1.0, 0, (1, 2), 9, reference=w)  # framed by another window: shifted by the same
+    np.testing.assert_allclose(moved - c, np.broadcast_to(moved[:, :1, :1] - c[:, :1, :1], c.shape), atol=1e-5)
+
+
 # ---------------------------------------------------------------------------------------------- model path
 def test_synthesize_batch_equals_the_api(data_root, cmu_ckpt):
     synth = load(cmu_ckpt)

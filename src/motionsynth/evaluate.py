@@ -76,6 +76,21 @@ class Table:
             lines.append(self.note)
         return "\n".join(lines)
 
+    def markdown(self) -> str:
+        """The table in GitHub markdown (title in bold above it, note in italics below)."""
+        def cell(v: Any) -> str:
+            if isinstance(v, (float, np.floating)):
+                return "nan" if not math.isfinite(v) else f"{v:.{self.digits}f}"
+            return str(v).replace("|", "/")
+
+        lines = [f"**{self.title}**", "", "| " + " | ".join(self.columns) + " |",
+                 "|" + "|".join("---:" if all(isinstance(r[i], (int, float, np.number)) for r in self.rows) else "---"
+                                for i in range(len(self.columns))) + "|"]
+        lines += ["| " + " | ".join(cell(v) for v in r) + " |" for r in self.rows]
+        if self.note:
+            lines += ["", f"*{self.note}*"]
+        return "\n".join(lines)
+
     def to_dict(self) -> dict[str, Any]:
         return {"title": self.title, "columns": self.columns, "rows": _jsonable(self.rows), "note": self.note}
 
@@ -181,15 +196,18 @@ def load_synthesizer(checkpoint: Any, default: str):
         return checkpoint  # a Synthesizer already
     name = default if checkpoint is None else str(checkpoint)
     shipped = Path(synthesize.__file__).resolve().parent / "checkpoints" / name
+    if name in synthesize.SHIPPED:
+        target: str | Path = name
+    elif Path(name).name == name and shipped.is_dir():  # a shipped model the loader's table does not list yet
+        target = shipped
+    elif checkpoint is None:
+        raise EvaluationError(f"the shipped {name!r} checkpoint is missing ({shipped}); pass --checkpoint")
+    else:
+        target = Path(name)
     try:
-        if name in synthesize.SHIPPED or (checkpoint is None or str(checkpoint) == name) and shipped.is_dir():
-            target = name if name in synthesize.SHIPPED else shipped
-        else:
-            target = Path(name)
         return synthesize.load(target)
     except CheckpointError as e:
-        hint = "" if checkpoint is not None else f" (the shipped {name!r} model; pass --checkpoint)"
-        raise EvaluationError(f"cannot load checkpoint {name}{hint}: {e}") from None
+        raise EvaluationError(f"cannot load checkpoint {name}: {e}") from None
 
 
 def _checkpoint_name(synth) -> str:
@@ -592,7 +610,7 @@ def cmu_stochastic(checkpoint=None, data_root=None, max_windows: int | None = No
         return [metrics.apd(s), metrics.ade(s, truth[i]), metrics.fde(s, truth[i]), metrics.mmade(s, multi),
                 metrics.mmfde(s, multi)]
 
-    cv = baselines.constant_velocity(rr, np.zeros((L, 25), bool) | mask[:, :25])[:, history:]
+    cv = baselines.constant_velocity(rr, mask[:, :rr.shape[2]])[:, history:]  # first `history` frames given
     for i0 in _progress(range(0, len(chosen), batch), "cmu-stochastic", progress, total=-(-len(chosen) // batch)):
         out = synthesize_batch(synth, glob[i0:i0 + batch], mask, samples=samples, seed=seed)
         model_future = _root_relative_used(out[:, :, history:])
@@ -655,6 +673,16 @@ LAFAN_CONTEXT, LAFAN_GAPS = 10, (5, 15, 30)
 LAFAN_PUBLISHED_L2P = {"zero-velocity": (1.52, 3.69, 6.60), "interpolation": (0.37, 1.25, 2.32)}
 
 
+def _bandai_joint_names(data_root) -> list[str]:
+    """Joint names of the Bandai-Namco skeleton, read from one file (a quick check before loading every clip)."""
+    from motionsynth.formats.bvh import read_bvh
+
+    files = sorted((dataset_dir("bandai_namco_2", data_root) / "data").glob("*.bvh"))
+    if not files:
+        raise EvaluationError(f"no Bandai-Namco BVH files under {dataset_dir('bandai_namco_2', data_root) / 'data'}")
+    return list(read_bvh(files[0]).skeleton.joint_names)
+
+
 def _hip_joints(skeleton) -> tuple[int, int]:
     """(left, right) hip: the first joint of each leg part that sits away from its parent (not a duplicate)."""
     lengths = skeleton.rest_bone_lengths
@@ -662,16 +690,21 @@ def _hip_joints(skeleton) -> tuple[int, int]:
     return pick("left_leg"), pick("right_leg")
 
 
-def _canonicalize(windows: np.ndarray, root: int, hips: tuple[int, int], frame: int) -> np.ndarray:
+def _canonicalize(windows: np.ndarray, root: int, hips: tuple[int, int], frame: int,
+                  reference: np.ndarray | None = None) -> np.ndarray:
     """LaFAN1's framing of a window: rotated about +Y so that the hips at ``frame`` (its last context frame)
     face a fixed way (left hip along +X of the right one), then shifted so the root's mean X/Z is 0.
-    (..., T, J, 3) -> same. A rigid motion, applied to prediction and truth alike."""
-    v = windows[..., frame, hips[0], :] - windows[..., frame, hips[1], :]
-    R = _rotation_y(-np.arctan2(v[..., 2], v[..., 0]))  # maps v's horizontal part onto +X
-    out = np.einsum("...tjk,...lk->...tjl", windows, R)
-    centre = out[..., :, root, :].mean(axis=-2)
+
+    The rotation and shift are computed on ``reference`` (default: the windows themselves) and applied to
+    ``windows``, so a prediction is framed exactly like its ground truth: a rigid motion of both, under which the
+    shift cancels in every error. (..., T, J, 3) -> same.
+    """
+    ref = windows if reference is None else reference
+    v = ref[..., frame, hips[0], :] - ref[..., frame, hips[1], :]
+    R = _rotation_y(np.arctan2(v[..., 2], v[..., 0]))  # maps v's horizontal part onto +X
+    centre = np.einsum("...tk,...lk->...tl", ref[..., :, root, :], R).mean(axis=-2)
     centre[..., 1] = 0.0
-    return (out - centre[..., None, None, :]).astype(np.float32)
+    return (np.einsum("...tjk,...lk->...tjl", windows, R) - centre[..., None, None, :]).astype(np.float32)
 
 
 def bandai_inbetween(checkpoint=None, data_root=None, max_windows: int | None = None, samples: int = 10,
@@ -688,9 +721,9 @@ def bandai_inbetween(checkpoint=None, data_root=None, max_windows: int | None = 
     """
     t0 = time.time()
     synth = load_synthesizer(checkpoint, "bandai")
+    _expect(synth, _bandai_joint_names(data_root), BANDAI_FPS, "bandai-inbetween")
     test = _clips("bandai", "test", data_root, fps=BANDAI_FPS)
     train = _clips("bandai", "train", data_root, fps=BANDAI_FPS)
-    _expect(synth, test[0].skeleton.joint_names, BANDAI_FPS, "bandai-inbetween")
     from motionsynth.datasets import trajectory_joint
 
     root, hips = trajectory_joint(train), _hip_joints(test[0].skeleton)
@@ -736,7 +769,7 @@ def bandai_inbetween(checkpoint=None, data_root=None, max_windows: int | None = 
                                                                     np.concatenate(labelled))
         truth = _canonicalize(x, root, hips, frame)[:, context:context + g]
         for m, p in preds.items():
-            pc = _canonicalize_like(p, x, root, hips, frame)[:, context:context + g]
+            pc = _canonicalize(p, root, hips, frame, reference=x)[:, context:context + g]
             per_gap[m]["L2P"].append(metrics.l2p(pc[:, :, keep], truth[:, :, keep], mean[keep], std[keep]))
             per_gap[m]["NPSS"].append(metrics.npss(pc, truth))
             per_gap[m]["MPJPE_mm"].append(1000 * metrics.mpjpe(p[:, context:context + g], x[:, context:context + g]))
@@ -769,18 +802,6 @@ def bandai_inbetween(checkpoint=None, data_root=None, max_windows: int | None = 
                       {"samples": samples, "seed": seed, "gaps": list(gaps), "context": context, "stride": stride,
                        "max_windows": max_windows, "fps": BANDAI_FPS},
                       windows_text, notes, tables, data, time.time() - t0, curves)
-
-
-def _canonicalize_like(pred: np.ndarray, truth_window: np.ndarray, root: int, hips: tuple[int, int],
-                       frame: int) -> np.ndarray:
-    """Apply to ``pred`` the framing computed from the truth's given frames (so both move rigidly together).
-    The shift uses the truth's root, which cancels in every error."""
-    v = truth_window[..., frame, hips[0], :] - truth_window[..., frame, hips[1], :]
-    R = _rotation_y(-np.arctan2(v[..., 2], v[..., 0]))
-    rot_truth = np.einsum("...tjk,...lk->...tjl", truth_window, R)
-    centre = rot_truth[..., :, root, :].mean(axis=-2)
-    centre[..., 1] = 0.0
-    return (np.einsum("...tjk,...lk->...tjl", pred, R) - centre[..., None, None, :]).astype(np.float32)
 
 
 # ============================================================================================ completion
@@ -863,7 +884,7 @@ def completion(checkpoint=None, data_root=None, max_windows: int | None = None, 
     jobs = []
     if checkpoint is not None:
         synth = load_synthesizer(checkpoint, "cmu")
-        jobs.append(("cmu" if synth.skeleton.joint_names == CMU_SKELETON.joint_names else "bandai", synth))
+        jobs.append(("cmu" if list(synth.skeleton.joint_names) == list(CMU_SKELETON.joint_names) else "bandai", synth))
     else:
         for name in datasets:
             try:
@@ -1118,10 +1139,10 @@ def action_generation(checkpoint=None, data_root=None, max_windows: int | None =
     """
     t0 = time.time()
     synth = load_synthesizer(checkpoint, "bandai")
+    _expect(synth, _bandai_joint_names(data_root), BANDAI_FPS, "action-generation")
     rec = load_recognizer(recognizer or RECOGNIZER_DIR)
     test = _clips("bandai", "test", data_root, fps=BANDAI_FPS)
     train = _clips("bandai", "train", data_root, fps=BANDAI_FPS)
-    _expect(synth, test[0].skeleton.joint_names, BANDAI_FPS, "action-generation")
     if list(rec.record.get("joint_names", [])) != list(synth.skeleton.joint_names):
         raise EvaluationError("the recogniser was trained on another skeleton than the checkpoint's")
     missing = [a for a in rec.actions if a not in synth.actions] + [s for s in rec.styles if s not in synth.styles]
@@ -1302,8 +1323,8 @@ def speed(checkpoint=None, data_root=None, max_windows: int | None = None, sampl
     t0 = time.time()
     synth = load_synthesizer(checkpoint, "cmu")
     peak = matmul_gflops()
-    clip = _clips("cmu", "test", data_root, fps=synth.fps)[0] if synth.skeleton.joint_names == CMU_SKELETON.joint_names \
-        else None
+    is_cmu = list(synth.skeleton.joint_names) == list(CMU_SKELETON.joint_names)
+    clip = _clips("cmu", "test", data_root, fps=synth.fps)[0] if is_cmu else None
     W, J = synth.window, synth.skeleton.num_joints
     window = clip.positions[:W] if clip is not None and clip.num_frames >= W else np.zeros((W, J, 3), np.float32)
     mask = np.zeros((W, J), bool)

@@ -19,7 +19,6 @@ from torch.nn.utils.parametrizations import spectral_norm
 from motionsynth.config import ModelConfig
 
 LEAK = 0.1
-RESIDUAL_GAIN = 10.0
 
 
 def sn_conv(cin: int, cout: int, kernel: int = 3) -> nn.Module:
@@ -204,10 +203,9 @@ class Decoder(nn.Module):
         self.self_attn = nn.ModuleList([Attention(c2, cfg.attention_heads) for _ in range(3)]) if cfg.use_attention else None
         self.cross_attn = nn.ModuleList([Attention(c2, cfg.attention_heads) for _ in range(3)]) if cfg.use_attention else None
         self.to_pose = nn.ModuleList([sn_conv(o, K) for _, o, _ in specs])
-        # Residual models start close to their base (small ReZero-style scales), then learn away from it. The
-        # scale is stored divided by RESIDUAL_GAIN so that Adam, whose steps are about lr in size whatever the
-        # gradient, can grow it to O(1) in a few hundred steps rather than thousands.
-        self.residual_scale = nn.Parameter(torch.full((len(specs),), 0.1 / RESIDUAL_GAIN)) if cfg.residual else None
+        # A learnable scale per output on the residual. It starts at 1: started near 0 (ReZero-style) it was
+        # driven to 0 within a few hundred steps, before the decoder had learnt anything useful to add.
+        self.residual_scale = nn.Parameter(torch.ones(len(specs))) if cfg.residual else None
         # A light temporal smoothing of the last output (binomial [1, 2, 1] / 4), as the paper's decoder does.
         self.register_buffer("smooth_kernel", torch.tensor([0.25, 0.5, 0.25]).repeat(K, 1, 1), persistent=False)
 
@@ -237,7 +235,7 @@ class Decoder(nn.Module):
                 h = self.cross_attn[s](h, visible[3 - s])
             pose = torch.tanh(self.to_pose[s](act(h)))
             if base is not None:
-                pose = RESIDUAL_GAIN * self.residual_scale[s] * pose + F.adaptive_avg_pool1d(base, length)
+                pose = self.residual_scale[s] * pose + F.adaptive_avg_pool1d(base, length)
             outputs.append(pose)
         last = F.pad(outputs[-1], (1, 1), mode="replicate")
         outputs[-1] = F.conv1d(last, self.smooth_kernel, groups=last.shape[1])

@@ -6,9 +6,11 @@
 >>> futures = synth.predict(clip[:20], frames=60, samples=5, seed=0)
 >>> filled = synth.complete(clip, "inbetween:10:30", samples=3)
 
-Requests up to the model's window use its first frames; longer ones run window by window, each window
-conditioned on the last frames of the one before and on every given frame that falls inside it (the seed's
-section 2), so a 60-second clip comes out as one continuous motion. Given entries come back unchanged.
+Requests up to the model's window use one window; longer ones run window by window, each window conditioned on
+the last frames of the one before and on every given frame that falls inside it (the seed's section 2), so a
+60-second clip comes out as one continuous motion. A window's last few frames (``margin``) are redone by the next
+window rather than conditioning it, and a clip whose ends are to be synthesised is padded so that they do not
+fall on a window's edge (see `Synthesizer.seams`). Given entries come back unchanged.
 """
 
 from __future__ import annotations
@@ -54,6 +56,11 @@ class Synthesizer:
     record: dict
     device: torch.device = torch.device("cpu")
     context: int = 16  # frames of the previous window that condition the next one
+    # Frames at each end of a window that are not kept where another window can redo them: a window's first
+    # and last few frames are its least certain (a convolutional decoder sees only one side there; measured on
+    # the CPU model, generated frames near the ends jitter 5-10x more than mid-window ones), and the next
+    # window must not be conditioned on them. None = window // 8.
+    margin: int | None = None
 
     # ------------------------------------------------------------------ facts
     @property
@@ -225,34 +232,61 @@ class Synthesizer:
             raise SynthesisError(f"unknown {kind} {name!r}; this checkpoint knows: {known}")
         return names.index(name)
 
-    def _windows(self, T: int) -> list[int]:
-        """Start frames of the windows covering T frames: each overlaps the previous by ``context`` frames, the
-        last ends at T."""
+    @property
+    def _margin(self) -> int:
         W = self.window
-        if T <= W:
-            return [0]
+        margin = self.window // 8 if self.margin is None else int(self.margin)
+        return max(0, min(margin, (W - self.context) // 2 - 1))
+
+    def _plan(self, mask: np.ndarray) -> tuple[int, int, list[int]]:
+        """How a (T, J) request is cut into windows: frames padded before and after it, and the window starts
+        in the padded clip.
+
+        Where the first (last) frame is not wholly given, ``margin`` missing frames are added before (after)
+        the clip, so that the clip's own ends come from the middle of a window; they are cut off again. Windows
+        overlap by ``context + margin`` frames: window i + 1 is conditioned on ``context`` frames of window i
+        that lie at least ``margin`` frames before its end, and re-synthesises the ``margin`` frames after them.
+        """
+        W, C, M = self.window, self.context, self._margin
+        T = mask.shape[0]
+        lead = M if not mask[0].all() else 0
+        trail = M if not mask[-1].all() else 0
+        total = max(T + lead + trail, W)
+        if total <= W:
+            return lead, total - T - lead, [0]
         starts, s = [0], 0
-        while s + W < T:
-            s = min(s + W - self.context, T - W)
+        while s + W < total:
+            s = min(s + W - C - M, total - W)
             starts.append(s)
-        return starts
+        return lead, trail, starts
+
+    def seams(self, mask: np.ndarray | int) -> np.ndarray:
+        """Frames of a request (``(T, J)`` mask, or T for generation) where a new window's synthesis takes over:
+        frame ``b`` comes from window i (i >= 1) and frame ``b - 1`` from window i - 1 (or from the given frames
+        it was conditioned on). Empty for requests that fit one window."""
+        if isinstance(mask, (int, np.integer)):
+            mask = np.zeros((int(mask), self.skeleton.num_joints), bool)
+        lead, _, starts = self._plan(np.asarray(mask, bool))
+        T = np.asarray(mask).shape[0]
+        b = np.array([s + self.context - lead for s in starts[1:]], dtype=np.int64)
+        return b[(b > 0) & (b < T)]
 
     @torch.no_grad()
     def _windowed(self, positions: np.ndarray, mask: np.ndarray, action: int, style: int, K: int,
                   seed: int | None, temperature: float, progress, cancel) -> np.ndarray:
-        W, T, J = self.window, positions.shape[0], self.skeleton.num_joints
-        T_pad = max(T, W)
+        W, T, J, M = self.window, positions.shape[0], self.skeleton.num_joints, self._margin
+        lead, trail, starts = self._plan(mask)
+        T_pad = lead + T + trail
         pos = np.zeros((T_pad, J, 3), np.float32)
         msk = np.zeros((T_pad, J), bool)
-        pos[:T] = np.where(mask[..., None], positions, 0.0)
-        msk[:T] = mask
+        pos[lead:lead + T] = np.where(mask[..., None], positions, 0.0)
+        msk[lead:lead + T] = mask
         out = np.repeat(pos[None], K, axis=0)  # (K, T_pad, J, 3): grows as windows are synthesised
-        done = np.repeat(msk[None], K, axis=0)  # entries known so far (given, or synthesised earlier)
+        done = np.repeat(msk[None], K, axis=0)  # entries known so far (given, or synthesised and kept)
         gen = torch.Generator(device="cpu")
         gen.manual_seed(int(seed) if seed is not None else int(torch.randint(0, 2**31 - 1, (1,)).item()))
         act = torch.full((K,), action, dtype=torch.long, device=self.device)
         sty = torch.full((K,), style, dtype=torch.long, device=self.device)
-        starts = self._windows(T_pad)
         self.model.eval()
         for i, s in enumerate(starts):
             if cancel is not None and cancel.is_set():
@@ -265,10 +299,12 @@ class Synthesizer:
                                   temperature, torch.from_numpy(base))
             synth = self.representation.decode(result, win_pos, win_mask)
             out[:, s:s + W] = synth
-            done[:, s:s + W] = True
+            # Keep all but the window's last `margin` frames; the next window redoes those.
+            keep = W if i == len(starts) - 1 else W - M
+            done[:, s:s + keep] = True
             if progress is not None:
                 progress(i + 1, len(starts))
-        out = out[:, :T]
+        out = out[:, lead:lead + T]
         return np.where(mask[None, ..., None], positions[None], out).astype(np.float32)
 
     def _sample(self, series, mask, action, style, noise, temperature, base) -> np.ndarray:

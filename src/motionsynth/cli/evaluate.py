@@ -26,7 +26,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_data_root(p)
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
     p.add_argument("--max-windows", type=int, default=None, metavar="N",
-                   help="evaluate at most N windows per action / dataset (evenly spaced, deterministic)")
+                   help="evaluate at most N windows (per action for cmu-predict/cmu-stochastic, per dataset "
+                        "otherwise; evenly spaced, deterministic)")
     p.add_argument("--samples", type=int, default=None, metavar="K",
                    help="samples per window (default: the protocol's own, e.g. 50 for cmu-stochastic)")
     p.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
@@ -90,5 +91,5 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(payload, indent=1))
     else:
-        print(result.text())
+        print(result.text(show_windows=-1))
     return 0
