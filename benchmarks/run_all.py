@@ -30,13 +30,22 @@ RESULTS = Path(__file__).resolve().parent / "results"
 
 #: Per-protocol arguments of the full benchmark: window caps keep the total on 2 CPU cores under ~15 minutes.
 BENCH: dict[str, dict] = {
-    "cmu-predict": {"max_windows": 120, "samples": 10},
-    "cmu-stochastic": {"max_windows": 25, "samples": 50},
-    "bandai-inbetween": {"max_windows": 160, "samples": 10},
-    "completion": {"max_windows": 48, "samples": 5},
-    "action-generation": {"samples": 10, "temperatures": (0.0, 0.5, 1.0, 1.5)},
+    # 1100 per action: the 5 comparable actions keep every window (the exact MSR-GCN / PGBIG test set; jumping has
+    # 1009), washwindow and walking_extra are subsampled; LTD's 8 windows per file are all kept.
+    "cmu-predict": {"max_windows": 1100, "samples": 10},
+    "cmu-stochastic": {"max_windows": 60, "samples": 50},
+    "bandai-inbetween": {"samples": 10},
+    "completion": {"max_windows": 96, "samples": 5},
+    "action-generation": {"samples": 20, "temperatures": (0.0, 0.5, 1.0, 1.5)},
     "speed": {"repeats": 5},
 }
+#: What the report says about the subsampling above.
+BENCH_SUBSAMPLING = (
+    "cmu-predict: every sliding window of walking, running, soccer, basketball and jumping, and every LTD window; "
+    "washwindow and walking_extra capped at 1100 sliding windows each. cmu-stochastic: at most 60 windows per "
+    "action. completion: 96 windows per dataset. bandai-inbetween and action-generation: every test window. "
+    "Capped sets are evenly spaced over the action's windows (deterministic), never random."
+)
 QUICK: dict[str, dict] = {
     "cmu-predict": {"max_windows": 4, "samples": 2},
     "cmu-stochastic": {"max_windows": 2, "samples": 8},
@@ -206,6 +215,8 @@ def report(results: dict[str, ev.EvalResult], failures: dict[str, str], figures,
              "every window used is listed in `results.json`.", ""]
     if quick:
         lines += ["**Quick run: a handful of windows per protocol, for checking the pipeline only.**", ""]
+    else:
+        lines += [f"Subsampling to keep the run short: {BENCH_SUBSAMPLING}", ""]
     lines += ["Contents: " + ", ".join(f"[{n}](#{n})" for n in list(results) + list(failures)), ""]
     for name, res in results.items():
         lines += [f"## {name}", "", f"{res.description}. Checkpoint: {res.checkpoint}. Settings: "

@@ -98,17 +98,28 @@ def test_channel_mask_layout():
     assert m.sum() == 3 and m[0, 15:18, 2].tolist() == [1.0, 1.0, 1.0]
 
 
-def test_fresh_residual_model_starts_at_its_base():
-    """Residual scales start at 0, so a fresh residual model outputs the smoothed base on missing entries."""
+def test_residual_model_adds_a_scaled_residual_to_its_base():
+    """Residual outputs are base + scale * tanh(...): with the scales at 0 the model returns the smoothed base
+    on the missing entries, whatever the network; with other scales it departs from it."""
     torch.manual_seed(0)
     model = CVAE(tiny(residual=True)).eval()
     series, mask = batch(32, "random:0.5", seed=1)
     base = torch.rand(series.shape, generator=torch.Generator().manual_seed(2)) - 0.5
-    out = model.sample(series, mask, generator=torch.Generator().manual_seed(0), base=base)
+    sample = lambda: model.sample(series, mask, generator=torch.Generator().manual_seed(0), base=base)
+    with torch.no_grad():
+        model.decoder.residual_scale.zero_()
     smoothed = F.conv1d(F.pad(base, (1, 1), mode="replicate"), torch.tensor([[[0.25, 0.5, 0.25]]]).repeat(K, 1, 1),
                         groups=K)
     m = CVAE.channel_mask(mask)
-    assert (out - (m * series + (1 - m) * smoothed)).abs().max() < 1e-6
+    assert (sample() - (m * series + (1 - m) * smoothed)).abs().max() < 1e-6
+    with torch.no_grad():
+        model.decoder.residual_scale.fill_(0.5)
+    assert (sample() - (m * series + (1 - m) * smoothed)).abs().max() > 1e-3
+    # a non-residual model ignores the base altogether
+    torch.manual_seed(0)
+    plain = CVAE(tiny(residual=False)).eval()
+    outs = [plain.sample(series, mask, generator=torch.Generator().manual_seed(0), base=b) for b in (base, -base)]
+    assert torch.equal(*outs)
 
 
 def _sn_layers(module: nn.Module) -> list[nn.Module]:
@@ -226,6 +237,6 @@ def test_one_hot_minus_one_is_no_label():
 
 def test_window_must_divide_by_eight():
     with pytest.raises(ValueError, match="divisible by 8"):
-        replace(tiny(), window=30).__post_init__()
+        replace(tiny(), window=30)
     with pytest.raises(ValueError, match="divisible by 8"):
         ModelConfig(window=36)

@@ -256,7 +256,21 @@ def _model_info(synth) -> str:
             b = f"{base[0][1]:.1f} ({base[0][0][:-3].replace('_', ' ')})" if base else "-"
             out += f"<tr><td>{_e(name)}</td><td>{v.get('model_mm', float('nan')):.1f}</td><td>{_e(b)}</td></tr>"
         out += "</table>"
+        worse = [name for name, v in val.items() if _beats_baseline(v) is False]
+        if worse:
+            out += (f"<p class='note'>At this step the model does not beat the simple baseline on {len(worse)} of "
+                    f"{len(val)} validation tasks ({_e(', '.join(worse))}): expect samples there that look like "
+                    "the baseline (held poses, straight-line interpolation) and that differ little from each "
+                    "other.</p>")
     return out
+
+
+def _beats_baseline(v: dict) -> bool | None:
+    """Whether a validation entry's model error is below its baseline's (None when it has no baseline)."""
+    base = [x for k, x in v.items() if k.endswith("_mm") and k != "model_mm"]
+    if not base or "model_mm" not in v:
+        return None
+    return bool(v["model_mm"] < 0.98 * base[0])
 
 
 def _example_html(ex: Example) -> str:
@@ -316,7 +330,7 @@ def _page(synth, examples: list[Example], bandai, bandai_examples: list[Example]
 
 # ---------------------------------------------------------------------------------------------- entry point
 def build_demo(out: Path, checkpoint: str | Path | None = None, data_root: Path | None = None, samples: int = 3,
-               size: int = 240, seconds: float = 1.6, tasks: Sequence[str] | None = None, bandai: bool = True,
+               size: int = 240, seconds: float = 2.0, tasks: Sequence[str] | None = None, bandai: bool = True,
                seed: int = 0, quiet: bool = False) -> Path:
     """Synthesise every task and write ``out/index.html`` with its GIFs; returns the page's path.
 

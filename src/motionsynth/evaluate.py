@@ -432,11 +432,10 @@ def cmu_predict(checkpoint=None, data_root=None, max_windows: int | None = None,
             for fi, s in enumerate(seqs[action]):
                 st = [c[1] for c in chosen if c[0] == fi]
                 if st:
-                    kind = "every window" if variant == "sliding" and max_windows is None else "starts"
-                    listed = (f"{st[0]}..{st[-1]}" if variant == "sliding" and max_windows is None
-                              else ",".join(map(str, st)))
+                    every = variant == "sliding" and st == list(range(st[0], st[-1] + 1))
+                    listed = f"every window, starts {st[0]}..{st[-1]}" if every else "starts " + ",".join(map(str, st))
                     windows_text.append(f"{variant}: {action}/{s.path.name} ({s.num_frames} frames at 60 fps): "
-                                        f"{len(st)} windows of 35 frames, {kind} {listed}")
+                                        f"{len(st)} windows of 35 frames, {listed}")
             prot = np.stack([seqs[action][fi].protocol[st:st + L] for fi, st in chosen])
             glob = np.stack([seqs[action][fi].global_m[st:st + L] for fi, st in chosen])
             per_action[action] = _cmu_predict_errors(synth, prot, glob, mask, samples, seed, batch, methods,
@@ -1243,20 +1242,21 @@ def _per_label(logits, labels, names) -> dict[str, float]:
 
 
 # ============================================================================================ speed
-def matmul_gflops(n: int = 1024, repeats: int = 10) -> float:
-    """The machine's measured float32 matrix-multiply rate, GFLOP/s (2 n^3 per n x n product; median of runs),
-    with torch's current thread count."""
+def matmul_gflops(n: int = 1024, repeats: int = 20) -> float:
+    """The machine's float32 matrix-multiply rate, GFLOP/s: ``2 n^3`` per n x n product over the fastest of
+    ``repeats`` products (the practical peak; slower runs are other work on the machine), at torch's current
+    thread count."""
     import torch
 
     a, b = torch.randn(n, n), torch.randn(n, n)
     for _ in range(2):
         a @ b
-    times = []
+    best = math.inf
     for _ in range(repeats):
         t = time.perf_counter()
         a @ b
-        times.append(time.perf_counter() - t)
-    return 2 * n ** 3 / float(np.median(times)) / 1e9
+        best = min(best, time.perf_counter() - t)
+    return 2 * n ** 3 / best / 1e9
 
 
 def count_flops(fn: Callable[[], Any]) -> int:
@@ -1269,14 +1269,15 @@ def count_flops(fn: Callable[[], Any]) -> int:
     return int(counter.get_total_flops())
 
 
-def _median_time(fn: Callable[[], Any], repeats: int) -> float:
-    fn()  # warm-up
+def _timings(fn: Callable[[], Any], repeats: int) -> tuple[float, float]:
+    """(median, fastest) seconds of ``repeats`` calls after one warm-up call."""
+    fn()
     times = []
     for _ in range(repeats):
         t = time.perf_counter()
         fn()
         times.append(time.perf_counter() - t)
-    return float(np.median(times))
+    return float(np.median(times)), float(min(times))
 
 
 def train_throughput(preset_name: str, data_root=None, batch: int | None = None, steps: int = 3) -> dict[str, Any]:
@@ -1332,11 +1333,13 @@ def speed(checkpoint=None, data_root=None, max_windows: int | None = None, sampl
     rows, data = [], {"matmul_gflops": peak, "threads": torch.get_num_threads(), "device": str(synth.device),
                       "synthesis": {}, "training": {}}
     for k in _progress(samples, "speed: synthesis", progress):
-        sec = _median_time(lambda: synth.complete(window, mask, samples=k, seed=0), repeats)
+        sec, best = _timings(lambda: synth.complete(window, mask, samples=k, seed=0), repeats)
         flops = count_flops(lambda: synthesize_batch(synth, window[None], mask, samples=k, seed=0))
-        data["synthesis"][k] = {"ms_per_call": 1000 * sec, "ms_per_sample": 1000 * sec / k, "flops_per_call": flops}
+        data["synthesis"][k] = {"ms_per_call": 1000 * sec, "ms_per_call_fastest": 1000 * best,
+                                "ms_per_sample": 1000 * sec / k, "flops_per_call": flops}
         achieved = flops / sec / 1e9
-        rows.append([f"synthesis, {W}-frame window, K={k}", f"{1000 * sec:.1f} ms/call ({1000 * sec / k:.2f} ms/sample)",
+        rows.append([f"synthesis, {W}-frame window, K={k}",
+                     f"{1000 * sec:.1f} ms/call, fastest {1000 * best:.1f} ({1000 * sec / k:.2f} ms/sample)",
                      flops / 1e9, achieved, peak, 100 * achieved / peak])
     for name in _progress(presets, "speed: training", progress):
         r = train_throughput(name, data_root, batch=(train_batch or {}).get(name))
@@ -1350,8 +1353,9 @@ def speed(checkpoint=None, data_root=None, max_windows: int | None = None, sampl
                   rows, digits=2)
     notes = ["FLOPs are counted by torch.utils.flop_counter.FlopCounterMode (matrix multiplies and convolutions; "
              "element-wise work is not counted), per synthesis call or per training sample.",
-             "'matmul GFLOP/s' is a float32 1024x1024 matrix product timed in the same run: the practical peak of "
-             "this machine at this thread count; '% of matmul' says how close each workload comes to it.",
+             "'matmul GFLOP/s' is the fastest of 20 float32 1024x1024 matrix products timed in the same run: the "
+             "practical peak of this machine at this thread count; '% of matmul' says how close each workload comes "
+             "to it (from median times). Timings are wall-clock: other work on the machine slows them.",
              "Synthesis times are medians of repeated Synthesizer.complete calls (encode, network, decode) with the "
              "prediction mask predict:10; training times are medians of full training steps (generator, "
              "discriminators, classifier) on CMU-Mocap windows."]

@@ -81,6 +81,11 @@ class Synthesizer:
         ``{"name": "CC BY-NC 4.0", "commercial_use": False, ...}``; empty when the record does not say."""
         return dict(self.record.get("licence", {}))
 
+    def check_motion(self, motion: Motion | np.ndarray) -> None:
+        """Raise `SynthesisError` unless the motion is on the model's skeleton (a Motion) or has its shape (an
+        array); the message names both skeletons."""
+        self._positions(motion)
+
     def check_labels(self, action: str | None = None, style: str | None = None) -> None:
         """Raise `SynthesisError` (listing the known names) unless the labels are known or None."""
         self._label(action, "action")

@@ -99,7 +99,7 @@ def register(subparsers) -> None:
                    help="a shipped model (cmu, bandai) or a checkpoint folder (default: cmu)")
     d.add_argument("--samples", type=int, default=3, metavar="K", help="samples per task")
     d.add_argument("--size", type=int, default=240, metavar="PX", help="pixel size of one animation panel")
-    d.add_argument("--seconds", type=float, default=1.6, metavar="X", help="length of every example")
+    d.add_argument("--seconds", type=float, default=2.0, metavar="X", help="length of every example")
     d.add_argument("--tasks", default=None, metavar="T,T",
                    help="only these tasks (default all): " + ", ".join(_demo_tasks()))
     d.add_argument("--no-bandai", action="store_true", help="leave out the Bandai-Namco section")
@@ -251,8 +251,7 @@ def run_complete(args: argparse.Namespace) -> int:
 
     motion = load(args.input, format=args.format)
     stored_mask = motion.extras.get("mask")
-    if not motion.skeleton.same_structure(synth.skeleton):
-        synth.complete(motion, "full")  # raises the SynthesisError that names both skeletons
+    synth.check_motion(motion)  # a motion on another skeleton is refused before anything else
     note = ""
     if abs(motion.fps - synth.fps) > 1e-6:
         note = f" (resampled from {motion.fps:g} fps)"
