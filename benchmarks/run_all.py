@@ -227,7 +227,7 @@ def report(results: dict[str, ev.EvalResult], failures: dict[str, str], figures,
         for t in res.tables:
             lines += [t.markdown(), ""]
         lines += ["Notes:", ""] + [f"- {n}" for n in res.notes] + [""]
-        shown = res.windows[:8]
+        shown = [w if len(w) <= 240 else w[:240] + " ..." for w in res.windows[:8]]
         lines += [f"Windows ({len(res.windows)} lines in results.json), first lines:", "", "```"] + shown
         lines += (["..."] if len(res.windows) > len(shown) else []) + ["```", ""]
         for fname, caption in figures:

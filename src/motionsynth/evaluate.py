@@ -22,7 +22,6 @@ units of the baselines beside it.
 from __future__ import annotations
 
 import functools
-import json
 import math
 import time
 from dataclasses import dataclass, field
@@ -30,10 +29,14 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
+import torch
+import torch.nn as nn
 
 from motionsynth import baselines, metrics
+from motionsynth.config import ModelConfig
 from motionsynth.formats.expmap import (CMU_OFFSET_SCALE, CMU_OFFSETS_X70, CMU_PARENTS, CMU_SKELETON, CMU_UNIT_M,
                                         expmap_forward_kinematics, read_float_table)
+from motionsynth.model import ActionClassifier, sn_linear
 from motionsynth.motion import Motion
 from motionsynth.paths import dataset_dir
 
@@ -41,7 +44,8 @@ __all__ = [
     "EvalResult", "Table", "EvaluationError", "PROTOCOLS", "run_protocol", "load_synthesizer", "synthesize_batch",
     "cmu_predict", "cmu_stochastic", "bandai_inbetween", "completion", "action_generation", "speed",
     "read_cmu_protocol_file", "remove_root_cmu", "copy_ignored_joints_cmu", "sliding_starts", "ltd_starts",
-    "Recognizer", "train_recognizer", "load_recognizer",
+    "Recognizer", "LoadedRecognizer", "train_recognizer", "load_recognizer", "nearest_neighbour_shifted",
+    "even_subsample", "matmul_gflops", "count_flops",
 ]
 
 
@@ -242,8 +246,6 @@ def synthesize_batch(synth, positions: np.ndarray, mask: np.ndarray, samples: in
     Returns:
         (B, K, T, J, 3) float32, given entries equal to ``positions``.
     """
-    import torch
-
     positions = np.asarray(positions, np.float32)
     B, T, J, _ = positions.shape
     W, K = synth.window, int(samples)
@@ -955,39 +957,28 @@ RETRAIN_COMMAND = ("motionsynth evaluate --protocol action-generation --train-re
                    "src/motionsynth/checkpoints/recognizer_bandai")
 
 
-def _recognizer_module():
-    """The `Recognizer` class, built on first use so that importing this module does not import torch.nn."""
-    import torch
-    import torch.nn as nn
+class Recognizer(nn.Module):
+    """Action and style recogniser for the ACTOR protocol: the library's `ActionClassifier` backbone (spectrally
+    normalised residual 1D convolutions, pooled over time) over a window of normalised features, with an action
+    head and a style head. ``embed`` gives the pooled features used for FID, diversity and multimodality.
 
-    from motionsynth.config import ModelConfig
-    from motionsynth.model import ActionClassifier, sn_linear
+    Input: (B, 3J, T) series from `LoadedRecognizer.series`; output: action logits (B, A) and style logits
+    (B, S) (None without styles).
+    """
 
-    class _Recognizer(nn.Module):
-        """Action and style recogniser for the ACTOR protocol: the library's `ActionClassifier` backbone (SN
-        residual 1D convolutions, pooled over time) over a window of normalised features, with an action head and
-        a style head. ``embed`` gives the pooled features used for FID, diversity and multimodality."""
+    def __init__(self, num_joints: int, window: int, num_actions: int, num_styles: int, width: int = 32):
+        super().__init__()
+        cfg = ModelConfig(window=window, num_joints=num_joints, disc_width=width)
+        self.backbone = ActionClassifier(cfg, num_actions)
+        self.style_head = sn_linear(2 * width, num_styles) if num_styles else None
 
-        def __init__(self, num_joints: int, window: int, num_actions: int, num_styles: int, width: int = 32):
-            super().__init__()
-            cfg = ModelConfig(window=window, num_joints=num_joints, disc_width=width)
-            self.backbone = ActionClassifier(cfg, num_actions)
-            self.style_head = sn_linear(2 * width, num_styles) if num_styles else None
+    def embed(self, series: torch.Tensor) -> torch.Tensor:
+        """(B, 3J, T) -> (B, 2 * width) pooled features."""
+        return self.backbone.embed(series)
 
-        def embed(self, series: torch.Tensor) -> torch.Tensor:
-            """(B, 3J, T) -> (B, 2 * width)."""
-            return self.backbone.embed(series)
-
-        def forward(self, series: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None]:
-            f = self.embed(series)
-            return self.backbone.head(f), (self.style_head(f) if self.style_head is not None else None)
-
-    return _Recognizer
-
-
-def Recognizer(num_joints: int, window: int, num_actions: int, num_styles: int, width: int = 32):
-    """Build a recogniser network (see `_recognizer_module`)."""
-    return _recognizer_module()(num_joints, window, num_actions, num_styles, width)
+    def forward(self, series: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None]:
+        f = self.embed(series)
+        return self.backbone.head(f), (self.style_head(f) if self.style_head is not None else None)
 
 
 @dataclass
@@ -1014,8 +1005,6 @@ class LoadedRecognizer:
 
     def features(self, positions: np.ndarray, batch: int = 256) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
         """(embeddings (N, F), action logits (N, A), style logits (N, S) or None) of (N, T, J, 3) windows."""
-        import torch
-
         feats, acts, stys = [], [], []
         self.net.eval()
         with torch.no_grad():
@@ -1029,7 +1018,7 @@ class LoadedRecognizer:
         return np.concatenate(feats), np.concatenate(acts), (np.concatenate(stys) if stys else None)
 
 
-def train_recognizer(out_dir: str | Path = RECOGNIZER_DIR, data_root=None, steps: int = 2000, batch: int = 64,
+def train_recognizer(out_dir: str | Path = RECOGNIZER_DIR, data_root=None, steps: int = 1500, batch: int = 64,
                      lr: float = 1e-3, seed: int = 0, window: int = 64, width: int = 32,
                      progress: bool = True) -> LoadedRecognizer:
     """Train the action/style recogniser on real Bandai-Namco training windows (clip ids 001-006) at 30 fps and
@@ -1038,7 +1027,6 @@ def train_recognizer(out_dir: str | Path = RECOGNIZER_DIR, data_root=None, steps
     Random windows and random headings (rotation about +Y) are drawn from a seeded generator, so the same
     arguments give the same weights on the same machine. Test-window accuracies are stored in the record.
     """
-    import torch
     import torch.nn.functional as F
 
     from motionsynth import checkpoint as ckpt
@@ -1246,7 +1234,6 @@ def matmul_gflops(n: int = 1024, repeats: int = 20) -> float:
     """The machine's float32 matrix-multiply rate, GFLOP/s: ``2 n^3`` per n x n product over the fastest of
     ``repeats`` products (the practical peak; slower runs are other work on the machine), at torch's current
     thread count."""
-    import torch
 
     a, b = torch.randn(n, n), torch.randn(n, n)
     for _ in range(2):
@@ -1283,7 +1270,6 @@ def _timings(fn: Callable[[], Any], repeats: int) -> tuple[float, float]:
 def train_throughput(preset_name: str, data_root=None, batch: int | None = None, steps: int = 3) -> dict[str, Any]:
     """Training samples per second of a preset on CMU-Mocap: median over ``steps`` timed steps (after one
     warm-up) of the full step (generator, both discriminators, classifier), plus its FLOP count per sample."""
-    import torch
 
     from motionsynth.config import preset
     from motionsynth.datasets import Normalizer, Representation, WindowDataset, collect_labels
@@ -1319,7 +1305,6 @@ def speed(checkpoint=None, data_root=None, max_windows: int | None = None, sampl
     and training samples per second of each preset, each next to its FLOP count and the machine's measured
     float32 matrix-multiply rate in the same run. ``train_batch`` overrides a preset's batch (e.g. to keep the
     ``paper`` preset affordable on a CPU); the table states the batch used."""
-    import torch
 
     t0 = time.time()
     synth = load_synthesizer(checkpoint, "cmu")

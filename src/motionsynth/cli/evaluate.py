@@ -40,7 +40,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--train-recognizer", default=None, metavar="OUT_DIR",
                    help="action-generation: first train the recogniser on Bandai-Namco training windows into OUT_DIR "
                         "(then evaluate with it)")
-    p.add_argument("--recognizer-steps", type=int, default=2000, help="training steps for --train-recognizer")
+    p.add_argument("--recognizer-steps", type=int, default=1500,
+                   help="training steps for --train-recognizer (default 1500, as the shipped recogniser)")
     p.add_argument("--out", default=None, metavar="FILE", help="also write the JSON result to FILE")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(handler=run)
