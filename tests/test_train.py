@@ -345,8 +345,9 @@ def _ddp_worker(rank: int, world: int, cfg: dict, data: Data, steps: int, folder
 def test_ddp_two_gloo_processes_match_one_process(data: Data, tmp_path: Path):
     """2 ranks x 4 windows == 1 process x 8 windows: same weights on both ranks, same losses as one process.
 
-    Measured on 2 CPU cores: losses agree to 3e-7 relative with one thread per process and up to 1.6e-3 with two
-    (float summation order, grown over 4 Adam steps), weights to 4e-6 and synthesised outputs to ~1e-6."""
+    Every process runs one thread. Measured on 2 CPU cores: losses agree to 3e-7 relative (float summation
+    order), weights to 4e-6 and synthesised outputs to ~1e-6. With two threads in the reference process alone the
+    losses drifted to 1.6e-3 over 4 steps (a different summation order, amplified by Adam)."""
     import torch.multiprocessing as mp
 
     steps = 4
@@ -358,18 +359,20 @@ def test_ddp_two_gloo_processes_match_one_process(data: Data, tmp_path: Path):
     assert all(torch.equal(r0["states"][k], r1["states"][k]) for k in r0["states"])
     assert r0["losses"] == r1["losses"]  # the logged losses are all-reduced
 
-    single = Trainer(tiny_config(), data)
-    reference = run_steps(single, steps)
+    # One thread, as in the workers: the same summation order on both sides of the comparison.
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        single = Trainer(tiny_config(), data)
+        reference = run_steps(single, steps)
+    finally:
+        torch.set_num_threads(threads)
     worst = max(abs(d[k] - r[k]) / max(abs(r[k]), 1e-3) for d, r in zip(r0["losses"], reference) for k in r)
     print(f"DDP vs one process: worst relative loss difference {worst:.2e}")
-    # Step 1 sees identical weights, so only the summation order differs: tight. Later steps inherit Adam's
-    # amplification of rounding noise in the dead biases below (steps of +-lr whatever the gradient's size), so
-    # the processes drift apart slowly: 1e-2 relative over 4 steps (measured up to 1.6e-3 with 2 threads).
     for step, (ddp_logs, ref_logs) in enumerate(zip(r0["losses"], reference)):
         assert ddp_logs.keys() == ref_logs.keys()
-        rel = 1e-4 if step == 0 else 1e-2
         for k in ref_logs:
-            assert ddp_logs[k] == pytest.approx(ref_logs[k], rel=rel, abs=1e-6), (step, k, ddp_logs[k], ref_logs[k])
+            assert ddp_logs[k] == pytest.approx(ref_logs[k], rel=1e-4, abs=1e-6), (step, k, ddp_logs[k], ref_logs[k])
     ref_states = states(single)
     # The conv1 bias of every decoder block feeds only an instance normalisation, which removes it: its true
     # gradient is 0, and Adam turns the rounding noise left in it into steps of +-lr. It cannot change any output.
