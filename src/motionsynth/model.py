@@ -293,15 +293,18 @@ class CVAE(nn.Module):
     @torch.no_grad()
     def sample(self, series: torch.Tensor, mask: torch.Tensor, action: torch.Tensor | None = None,
                style: torch.Tensor | None = None, generator: torch.Generator | None = None,
-               temperature: float = 1.0, base: torch.Tensor | None = None) -> torch.Tensor:
-        """Prior-path synthesis: (B, K, T) given series and (B, T, J) mask -> (B, K, T), given entries copied back."""
+               temperature: float = 1.0, base: torch.Tensor | None = None,
+               noise: torch.Tensor | None = None) -> torch.Tensor:
+        """Prior-path synthesis: (B, K, T) given series and (B, T, J) mask -> (B, K, T), given entries copied back.
+        ``noise`` (B, Z, T/8) replaces the draw from ``generator`` when the caller fixes it."""
         B, _, T = series.shape
         m = self.channel_mask(mask)
         base = base if self.cfg.residual else None
         visible_in = series * m + (base * (1 - m) if base is not None else 0.0)
         feats = self.encoder.features(visible_in, mask.float().transpose(1, 2))
         mu, logvar = self.encoder.gaussian(self.encoder.prior_head, feats[-1])
-        eps = torch.randn(mu.shape, generator=generator, device=mu.device, dtype=mu.dtype)
+        eps = (noise.to(mu.device, mu.dtype) if noise is not None
+               else torch.randn(mu.shape, generator=generator, device=mu.device, dtype=mu.dtype))
         z = mu + temperature * eps * torch.exp(0.5 * logvar)
         out = self.decoder(z, feats, self.decoder.condition(action, style, B, T, series.device), base)[-1]
         return m * series + (1 - m) * out

@@ -149,8 +149,9 @@ class Synthesizer:
         pad = np.zeros((int(frames), *positions.shape[1:]), np.float32)
         full = np.concatenate([pad, positions] if backward else [positions, pad])
         mask = np.zeros(full.shape[:2], bool)
-        (mask.__setitem__(slice(frames, None), True) if backward else mask.__setitem__(slice(0, T), True))
-        return self.complete(self._like(motion, full), mask, samples=samples, seed=seed, **kw)
+        given = slice(frames, None) if backward else slice(0, T)
+        mask[given] = True
+        return self.complete(full, mask, samples=samples, seed=seed, **kw)
 
     def inbetween(self, motion: Motion | np.ndarray, start: int, gap: int, samples: int = 1,
                   seed: int | None = None, **kw) -> list[Motion]:
@@ -214,9 +215,6 @@ class Synthesizer:
         if arr.shape[0] < 1:
             raise SynthesisError("motion has no frames")
         return arr, {}
-
-    def _like(self, motion: Motion | np.ndarray, positions: np.ndarray) -> np.ndarray:
-        return positions
 
     def _resample_mask(self, mask: np.ndarray, motion: Motion, T: int) -> np.ndarray:
         """A (T0, J) or (T0,) array mask given at the motion's own rate -> the model's T frames, each taking
@@ -314,18 +312,10 @@ class Synthesizer:
 
     def _sample(self, series, mask, action, style, noise, temperature, base) -> np.ndarray:
         """One window for K samples: the prior path with explicit noise; (K, C, W) numpy."""
-        m = self.model
         dev = self.device
-        series, mask, base = series.to(dev), mask.to(dev), base.to(dev)
-        chan = CVAE.channel_mask(mask)
-        base_in = base if m.cfg.residual else None
-        visible_in = series * chan + (base_in * (1 - chan) if base_in is not None else 0.0)
-        feats = m.encoder.features(visible_in, mask.float().transpose(1, 2))
-        mu, logvar = m.encoder.gaussian(m.encoder.prior_head, feats[-1])
-        z = mu + temperature * noise.to(dev) * torch.exp(0.5 * logvar)
-        cond = m.decoder.condition(action, style, series.shape[0], series.shape[-1], dev)
-        out = m.decoder(z, feats, cond, base_in)[-1]
-        return (chan * series + (1 - chan) * out).cpu().numpy()
+        out = self.model.sample(series.to(dev), mask.to(dev), action, style, temperature=temperature,
+                                base=base.to(dev), noise=noise)
+        return out.cpu().numpy()
 
 
 def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu") -> Synthesizer:
