@@ -24,7 +24,7 @@ import numpy as np
 import torch
 
 from motionsynth.config import Config, preset
-from motionsynth.datasets import Normalizer, Representation, WindowDataset
+from motionsynth.datasets import Representation, WindowDataset
 from motionsynth.formats.expmap import CMU_SKELETON
 from motionsynth.motion import Motion
 from motionsynth.train import Data, Trainer
@@ -52,7 +52,7 @@ def synthetic_data(cfg: Config, clips: int = 8, frames: int = 600, seed: int = 0
     train = WindowDataset(motions, cfg.fps, cfg.model.window, labels)
     test = WindowDataset(motions[:2], cfg.fps, cfg.model.window, labels, root=train.root)
     windows, _ = train.sample(512, np.random.default_rng(1), rotate=cfg.train.rotate)
-    return Data(train, test, Representation(Normalizer.fit(windows, train.root), train.root), labels)
+    return Data(train, test, Representation.fit(windows, train.skeleton, train.root, cfg.train.canonical_heading), labels)
 
 
 def bench_preset(name: str, steps: int, warmup: int, device: str) -> dict:

@@ -43,7 +43,7 @@ def main() -> None:
         for i, task in enumerate(val[0]["validation"]):
             rows = [e["validation"][task] for e in val]
             ax2.plot(vsteps, [r["model_mm"] for r in rows], color=colours[i % 10], label=f"{task}: model")
-            (bkey,) = [k for k in rows[0] if k.endswith("_mm") and k != "model_mm"]
+            (bkey,) = [k for k in rows[0] if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")]
             ax2.axhline(rows[-1][bkey], color=colours[i % 10], ls="--", lw=1, label=f"{task}: {bkey[:-3]}")
         ax2.set_yscale("log")
         ax2.set_xlabel("step")

@@ -22,8 +22,9 @@ from motionsynth.synthesize import load
 
 # ---------------------------------------------------------------------------------------------- fixtures
 def _tiny_checkpoint(folder, name, clips, fps):
-    """An untrained, small CVAE checkpoint on a dataset's skeleton (the residual scales are set away from 0 so
-    that the model's output differs from its interpolation base)."""
+    """An untrained, small CVAE checkpoint on a dataset's skeleton (the residual scales set away from 0 and the
+    zero-initialised output layers of the cpu preset randomised, so that the model's output differs from its
+    interpolation base and depends on z)."""
     labels = collect_labels(clips)
     skel = clips[0].skeleton
     cfg = preset("cpu")
@@ -36,6 +37,8 @@ def _tiny_checkpoint(folder, name, clips, fps):
     model = CVAE(cfg.model)
     with torch.no_grad():
         model.decoder.residual_scale.fill_(0.3)
+        for conv in model.decoder.to_pose:
+            torch.nn.init.normal_(conv.weight, std=0.05)
     record = {"config": cfg.to_dict(), "skeleton": skel.to_dict(), "labels": labels, "fps": fps, "window": 64,
               "representation": Representation(norm, ds.root).to_dict(), "step": 0, "code_revision": "test",
               "data": name}

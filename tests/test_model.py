@@ -140,6 +140,29 @@ def test_spectral_norm_on_every_conv_and_linear(use_aam: bool, use_attention: bo
     assert any(isinstance(m, nn.Linear) for m in cls.modules())
 
 
+def test_generator_without_spectral_norm_starts_at_its_base():
+    """The cpu preset's switch: encoder and decoder plain (the discriminators and classifier keep spectral
+    norm), and a residual decoder whose output layers start at zero returns the smoothed base exactly."""
+    cfg = tiny(residual=True, generator_spectral_norm=False)
+    torch.manual_seed(0)
+    cvae = CVAE(cfg).eval()
+    assert not any(parametrize.is_parametrized(m) for m in cvae.modules())
+    assert len(_sn_layers(Discriminator(cfg))) > 5 and len(_sn_layers(ActionClassifier(cfg, cfg.num_actions))) > 5
+    series, mask = batch(32, "predict:10", seed=3)
+    base = torch.rand(series.shape, generator=torch.Generator().manual_seed(4)) - 0.5
+    smoothed = F.conv1d(F.pad(base, (1, 1), mode="replicate"), torch.tensor([[[0.25, 0.5, 0.25]]]).repeat(K, 1, 1),
+                        groups=K)
+    m = CVAE.channel_mask(mask)
+    out = cvae.sample(series, mask, generator=torch.Generator().manual_seed(0), base=base)
+    assert (out - (m * series + (1 - m) * smoothed)).abs().max() < 1e-6
+    # ... and it learns: one optimiser step moves the output layers off zero
+    opt = torch.optim.Adam(cvae.parameters(), lr=1e-3)
+    rec = cvae.train()(series, mask, base=base)["rec"][-1]
+    (rec - series).abs().mean().backward()
+    opt.step()
+    assert cvae.decoder.to_pose[-1].weight.abs().max() > 0
+
+
 def test_spectral_norm_bounds_the_largest_singular_value():
     """A layer whose raw weight is scaled up still acts with spectral norm ~1 once power iteration converges."""
     torch.manual_seed(0)

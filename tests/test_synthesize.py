@@ -170,23 +170,31 @@ def test_temperature_zero_gives_one_motion(synth, clip):
 
 
 # ---------------------------------------------------------------------------------------------- long clips
-def seam_jumps(synth, motion: Motion) -> tuple[np.ndarray, float]:
-    """Velocity jump at every window seam, and the clip's median per-frame joint speed (both metres/frame).
+def seam_jumps(synth, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
+    """Velocity jumps (metres/frame) at every window seam and at every other frame of a motion.
 
-    At a seam b (`Synthesizer.seams`: frame b comes from a new window, b - 1 from the one before) the jump is
-    ``|(p[b] - p[b-1]) - (p[b-1] - p[b-2])|``, averaged over joints; the speed is ``|p[t+1] - p[t]|`` averaged
-    over joints, the median over all frames."""
+    The jump at frame t is ``|(p[t] - p[t-1]) - (p[t-1] - p[t-2])|`` averaged over joints. At a seam b
+    (`Synthesizer.seams`: frame b - 1 comes from the window before, frames b .. b + margin - 1 cross-fade into the
+    new one) the seam's jump is the largest over t = b .. b + margin, the whole hand-over. Returns the seams'
+    jumps and the jumps at every frame outside the hand-overs: the clip's own frame-to-frame changes."""
     p = motion.positions.astype(np.float64)
     v = np.diff(p, axis=0)  # v[t] = p[t + 1] - p[t]
-    b = synth.seams(motion.num_frames)
-    jump = np.linalg.norm(v[b - 1] - v[b - 2], axis=-1).mean(axis=1)
-    return jump, float(np.median(np.linalg.norm(v, axis=-1).mean(axis=1)))
+    accel = np.linalg.norm(v[1:] - v[:-1], axis=-1).mean(axis=1)  # accel[t - 2] is the jump at frame t
+    frames = np.clip(synth.seams(motion.num_frames)[:, None] + np.arange(synth._margin + 1)[None], 2,
+                     motion.num_frames - 1)
+    inside = np.zeros(len(accel), bool)
+    inside[frames.ravel() - 2] = True
+    return accel[frames - 2].max(axis=1), accel[~inside]
 
 
 def test_sixty_seconds_have_no_seams(synth):
-    """A 60-second motion generated window by window is continuous across the windows: the velocity jump at
-    every seam is at most 3x the clip's own median per-frame joint speed (see `seam_jumps`), or 1 mm/frame
-    (6 cm/s at 60 fps; nothing can be seen below that) for a motion that barely moves."""
+    """A 60-second motion generated window by window shows no seam, measured against the clip's own
+    frame-to-frame velocity changes away from the hand-overs (see `seam_jumps`), with a floor of 1 mm/frame
+    (6 cm/s at 60 fps; nothing can be seen below that):
+
+    - the median seam jumps no more than 3x the median change elsewhere;
+    - 90 % of the seams jump no more than 3x the 95th percentile of the changes elsewhere;
+    - no seam jumps more than 1.5x the largest change elsewhere (a seam is never the clip's worst pop)."""
     frames = int(60 * synth.fps)
     calls = []
     m = synth.generate("walking", frames=frames, samples=1, seed=0,
@@ -195,23 +203,27 @@ def test_sixty_seconds_have_no_seams(synth):
     seams = synth.seams(frames)
     assert len(seams) > 50 and (np.diff(seams) > 0).all() and 2 <= seams[0] and seams[-1] < frames
     assert len(calls) == len(seams) + 1 and calls[-1] == (len(calls), len(calls))
-    jump, speed = seam_jumps(synth, m)
-    limit = max(3.0 * speed, 1e-3)
-    worst = int(jump.argmax())
-    found = (f"worst seam: a velocity jump of {jump.max() * 1000:.1f} mm/frame at frame {seams[worst]}; the "
-             f"clip's median joint speed is {speed * 1000:.1f} mm/frame (median seam jump "
-             f"{np.median(jump) * 1000:.1f} mm/frame)")
-    if jump.max() > limit and predicts_like_zero_velocity(synth):
-        pytest.xfail("the shipped model predicts no better than holding the last pose (its validation record), "
-                     "so each window stops the motion the one before it left moving: " + found)
-    assert jump.max() <= limit, found
+    jump, elsewhere = seam_jumps(synth, m)
+    floor = 1e-3
+    found = (f"seam jumps (mm/frame): median {np.median(jump) * 1e3:.2f}, 90th percentile "
+             f"{np.percentile(jump, 90) * 1e3:.2f}, worst {jump.max() * 1e3:.2f} at frame {seams[int(jump.argmax())]}; "
+             f"elsewhere: median {np.median(elsewhere) * 1e3:.2f}, 95th percentile "
+             f"{np.percentile(elsewhere, 95) * 1e3:.2f}, largest {elsewhere.max() * 1e3:.2f}")
+    assert np.median(jump) <= max(3 * np.median(elsewhere), floor), found
+    assert np.percentile(jump, 90) <= max(3 * np.percentile(elsewhere, 95), floor), found
+    assert jump.max() <= max(1.5 * elsewhere.max(), floor), found
 
 
-def predicts_like_zero_velocity(synth) -> bool:
-    """True when the checkpoint's own validation puts its prediction error within 5% of the zero-velocity
-    baseline's: such a model freezes after the frames it is given, and a window seam is a sudden stop."""
-    v = (synth.record.get("validation") or {}).get("predict 10->25") or {}
-    return bool(v) and v["model_mm"] > 0.95 * v["zero_velocity_mm"]
+def test_seams_are_where_a_window_takes_over(synth):
+    """`seams` names the first frame each later window changes, also when the last window is placed early to
+    end with the clip (100 frames: windows at 0, 40 and 52 of the padded clip; the last one changes nothing
+    before frame 88). Frames before a seam are final once their window is done: a longer request with the
+    same seed, whose windows there are the same, returns the same frames."""
+    assert synth.seams(100).tolist() == [48, 88]
+    assert synth.seams(200).tolist() == [48, 88, 128, 168]
+    short, long = (synth.generate("walking", frames=n, samples=1, seed=5)[0].positions for n in (100, 200))
+    np.testing.assert_array_equal(short[:88], long[:88])
+    assert len(synth.seams(synth.window // 2)) == 0
 
 
 def test_long_requests_keep_given_frames_in_every_window(synth, clip):

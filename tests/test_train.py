@@ -342,16 +342,25 @@ def _ddp_worker(rank: int, world: int, cfg: dict, data: Data, steps: int, folder
         dist.destroy_process_group()
 
 
+def ddp_config() -> Config:
+    """tiny_config with spectral norm in the generator too (the paper's networks) and Adam at 5e-4, betas
+    (0.5, 0.999). Adam turns the float summation noise of gradients whose true value is ~0 into steps of +-lr;
+    the cpu preset's zero-initialised output layers and its 1e-3 / beta1 0.9 leave enough of those that the
+    weights end up to 4.6e-4 apart after 4 steps, which says nothing about DDP's arithmetic."""
+    cfg = tiny_config(lr=5e-4, betas=(0.5, 0.999))
+    cfg.model.generator_spectral_norm = True
+    return cfg
+
+
 def test_ddp_two_gloo_processes_match_one_process(data: Data, tmp_path: Path):
     """2 ranks x 4 windows == 1 process x 8 windows: same weights on both ranks, same losses as one process.
 
-    Every process runs one thread. Measured on 2 CPU cores: losses agree to 3e-7 relative (float summation
-    order), weights to 4e-6 and synthesised outputs to ~1e-6. With two threads in the reference process alone the
-    losses drifted to 1.6e-3 over 4 steps (a different summation order, amplified by Adam)."""
+    Every process runs one thread (with two threads in the reference alone the summation order differs and Adam
+    amplifies it: a 1.6e-3 drift over 4 steps was measured)."""
     import torch.multiprocessing as mp
 
     steps = 4
-    cfg = tiny_config()
+    cfg = ddp_config()
     mp.spawn(_ddp_worker, args=(2, cfg.to_dict(), data, steps, str(tmp_path)), nprocs=2, join=True)
     r0, r1 = (torch.load(tmp_path / f"rank{r}.pt") for r in (0, 1))
     # both ranks hold identical networks (and optimiser moments): gradients were averaged, not kept per rank
@@ -363,7 +372,7 @@ def test_ddp_two_gloo_processes_match_one_process(data: Data, tmp_path: Path):
     threads = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
-        single = Trainer(tiny_config(), data)
+        single = Trainer(ddp_config(), data)
         reference = run_steps(single, steps)
     finally:
         torch.set_num_threads(threads)
@@ -380,7 +389,7 @@ def test_ddp_two_gloo_processes_match_one_process(data: Data, tmp_path: Path):
     weights = [k for k in ref_states if not k.startswith("opt_") and k not in dead]
     diff = max((r0["states"][k] - ref_states[k]).abs().max().item() for k in weights)
     print(f"DDP vs one process: largest weight difference {diff:.2e}")
-    assert diff < 1e-5
+    assert diff < 5e-5  # measured 9.6e-6 (losses 3.6e-7 relative, outputs 2.6e-6); a tenth of one Adam step
     # and the trained networks compute the same function (dead biases included)
     ddp_model = CVAE(single.model.cfg)
     ddp_model.load_state_dict({k[len("model."):]: v for k, v in r0["states"].items() if k.startswith("model.")})

@@ -24,6 +24,10 @@ class ModelConfig:
     # Not in the paper: fill missing entries with the linear interpolation of the given ones (instead of zeros)
     # and let the decoder predict residuals from it; a small model then starts at the baseline's quality.
     residual: bool = False
+    # Spectral normalisation in the encoder and decoder (the discriminators and classifier always have it).
+    # The paper has it everywhere; off in the cpu preset, where it kept a small model from learning in the
+    # few thousand steps a CPU affords (README, "Training").
+    generator_spectral_norm: bool = True
 
     def __post_init__(self) -> None:
         self.widths = tuple(self.widths)
@@ -41,12 +45,18 @@ class TrainConfig:
     betas: tuple[float, float] = (0.0, 0.999)
     two_branch: bool = True  # ablation switch: False = one-branch CVAE (z from the posterior only)
     w_appearance: float = 20.0
+    # Not in the paper: the appearance L1 on joint positions in units of this many metres (see
+    # losses.series_to_positions); 0 keeps the paper's L1 on the normalised features.
+    appearance_unit_m: float = 0.0
     w_kl: float = 20.0 * 4  # times the number of output scales, as in the authors' code
     w_adversarial: float = 1.0  # 0 switches the discriminators off entirely
     w_feature_matching: float = 1.0
     w_classifier: float = 1.0
     label_dropout: float = 0.1  # share of windows trained without labels, so generation works unlabelled too
     rotate: bool = True  # random rotation about the vertical axis
+    # Not in the paper: turn every window to face one way where its heading is first given
+    # (datasets.Representation.facing).
+    canonical_heading: bool = False
     seed: int = 0
     log_every: int = 10
     val_every: int = 500
@@ -86,17 +96,18 @@ class Config:
 
 def preset(name: str) -> Config:
     """``paper``: the published sizes (T=128, widths 128/256, latent 256, batch 128, Adam 1e-4, betas (0, 0.999)).
-    ``cpu``: a model that learns something real in about 30 minutes on 2 CPU cores (T=64, widths 64/128,
-    latent 64, batch 32, a higher learning rate and lighter KL/adversarial weights, justified in the README)."""
+    ``cpu``: a model that learns something real in an hour on one CPU core (T=64, widths 64/128, latent 32,
+    batch 32, Adam 1e-3 betas (0.9, 0.999), residual decoder without spectral norm, appearance on positions,
+    canonical heading, lighter KL/adversarial weights; each choice measured in the README, "Training")."""
     if name == "paper":
         return Config(preset="paper")
     if name == "cpu":
         return Config(
             model=ModelConfig(window=64, widths=(64, 128), latent_channels=32, disc_width=48, attention_heads=4,
-                              residual=True),
-            train=TrainConfig(batch_size=32, lr=5e-4, betas=(0.5, 0.999), w_kl=1.0, w_adversarial=0.1,
-                              w_feature_matching=0.5, w_classifier=0.1, val_every=250, checkpoint_every=250,
-                              val_windows=128),
+                              residual=True, generator_spectral_norm=False),
+            train=TrainConfig(batch_size=32, lr=1e-3, betas=(0.9, 0.999), w_kl=5.0, w_adversarial=0.1,
+                              w_feature_matching=0.5, w_classifier=0.1, appearance_unit_m=0.1,
+                              canonical_heading=True, val_every=500, checkpoint_every=250, val_windows=128),
             preset="cpu",
         )
     raise ValueError(f"unknown preset {name!r}: use 'paper' or 'cpu'")

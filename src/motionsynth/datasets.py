@@ -278,12 +278,54 @@ def collect_labels(clips: Sequence[Motion]) -> dict[str, list[str]]:
     return {k: sorted(v) for k, v in sorted(kinds.items())}
 
 
+def facing_pairs(skeleton: Skeleton, root: int) -> list[tuple[int, int]]:
+    """(left, right) joints across the body (the hips, then the shoulders) whose horizontal difference gives the
+    heading: in each leg and arm the joint nearest the root in the hierarchy that sits at least 2 cm to the side
+    of it in the rest pose (zero-offset duplicates are skipped)."""
+    rest = skeleton.rest_positions()
+    order = {j: i for i, j in enumerate(skeleton.topological_order())}
+
+    def top(part: str) -> int | None:
+        away = [j for j in skeleton.part(part) if np.linalg.norm((rest[j] - rest[root])[[0, 2]]) > 0.02]
+        return min(away, key=order.__getitem__) if away else None
+
+    pairs = [(top(f"left_{limb}"), top(f"right_{limb}")) for limb in ("leg", "arm")]
+    return [(a, b) for a, b in pairs if a is not None and b is not None]
+
+
+def heading_angles(positions: np.ndarray, mask: np.ndarray, root: int, pairs: Sequence[tuple[int, int]]) -> np.ndarray:
+    """(B,) yaw of each window: the angle of the horizontal left-minus-right vector of ``pairs`` at the first
+    frame where the root and at least one pair are given (0 where there is none). Rotating by it with
+    :func:`rotate_about_y` turns that vector to +x."""
+    B = positions.shape[0]
+    angles = np.zeros(B, np.float32)
+    for b in range(B):
+        m = mask[b]
+        for t in np.flatnonzero(m[:, root]):
+            across = sum((positions[b, t, left] - positions[b, t, right] for left, right in pairs
+                          if m[t, left] and m[t, right]), np.zeros(3, np.float32))
+            if np.hypot(across[0], across[2]) > 1e-6:
+                angles[b] = np.arctan2(across[2], across[0])
+                break
+    return angles
+
+
+def rotate_windows(positions: np.ndarray, angles: np.ndarray, pivots: np.ndarray) -> np.ndarray:
+    """Rotate (B, T, J, 3) positions about the vertical axes through (B, 3) ground pivots by (B,) angles (the
+    convention of :func:`rotate_about_y`)."""
+    c, s = np.cos(angles), np.sin(angles)
+    rot = np.zeros((len(angles), 3, 3), np.float32)
+    rot[:, 0, 0], rot[:, 0, 2], rot[:, 1, 1], rot[:, 2, 0], rot[:, 2, 2] = c, s, 1.0, -s, c
+    p = pivots[:, None, None, :]
+    return (np.einsum("btjc,bdc->btjd", positions - p, rot) + p).astype(np.float32)
+
+
 @dataclass
 class Representation:
     """Positions <-> the model's (B, K, T) normalised series, for one skeleton and dataset.
 
     ``encode`` also returns the *base*: the missing entries filled by linear interpolation in time of the given
-    ones (the normalised mean pose where nothing is given), which residual models build on, and the *model
+    ones (the normalised mean offset for a joint given at no frame), which residual models build on, and the *model
     mask*: a joint's root-relative feature is only known where the root is given too, so at frames whose root is
     missing every joint is left to the model (its given position still reaches the model through the base, and
     comes back unchanged in :meth:`decode`).
@@ -291,6 +333,30 @@ class Representation:
 
     normalizer: Normalizer
     root: int  # trajectory joint
+    # (left, right) joints of `facing_pairs`: when given, each window is turned about the vertical so that the
+    # body faces the same way at the first frame where the root and a pair are given (`heading_angles`), and the
+    # model never has to learn every heading. Empty (as in checkpoints written before it existed) keeps windows
+    # in their own heading.
+    facing: tuple[tuple[int, int], ...] = ()
+
+    @classmethod
+    def fit(cls, windows: np.ndarray, skeleton: Skeleton, root: int, canonical_heading: bool = True) -> "Representation":
+        """Fit the normalisation on (N, T, J, 3) training windows (turned to the canonical heading first)."""
+        facing = tuple(facing_pairs(skeleton, root)) if canonical_heading else ()
+        rep = cls(Normalizer(np.zeros((skeleton.num_joints, 3), np.float32), np.ones((skeleton.num_joints, 3), np.float32)),
+                  root, facing)
+        full = np.ones(windows.shape[:3], bool)
+        rep.normalizer = Normalizer.fit(rep.canonical(windows, full)[0], root)
+        return rep
+
+    def canonical(self, positions: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(B, T, J, 3) positions turned to the canonical heading, and the (B,) angles; the heading and the pivot
+        (the anchor's ground point) are read from the given entries. :meth:`decode` turns back."""
+        angles = heading_angles(positions, mask, self.root, self.facing) if self.facing else np.zeros(len(positions), np.float32)
+        if not angles.any():
+            return positions, angles
+        pivots = ground_origin(np.where(mask[..., None], positions, 0.0), self.root, self.anchors(mask))
+        return rotate_windows(positions, angles, pivots), angles
 
     def anchors(self, mask: np.ndarray) -> np.ndarray:
         return np.array([anchor_frame(m, self.root) for m in mask])
@@ -312,6 +378,7 @@ class Representation:
         positions = np.asarray(positions, np.float32)
         mask = np.asarray(mask, bool)
         B, T, J, _ = positions.shape
+        positions = self.canonical(positions, mask)[0]
         anchors = self.anchors(mask)
         has_any = mask.any(axis=(1, 2))
         filled = np.where(mask[..., None], positions, 0.0).astype(np.float32)
@@ -319,24 +386,62 @@ class Representation:
             filled[has_any] = linear_interpolation(filled[has_any], mask[has_any]).astype(np.float32)
         # Clipped to the range the tanh outputs can reach back from: a base far outside it is a bad guess anyway.
         base = np.clip(self.normalizer.normalize(to_features(filled, self.root, anchors)), -1.5, 1.5)
-        base[~has_any] = 0.0
+        # A joint with no known feature in the window (given at no frame where the root is given too: limb
+        # repair, generation, a missing root) starts from its mean offset to the root (0 after normalisation), a
+        # pose the decoder's bounded residual can move from. The shipped models are trained this way; its given
+        # positions still come back unchanged in `decode`.
+        never = ~self.model_mask(mask).any(axis=1)  # (B, J)
+        base[np.broadcast_to(never[:, None, :], base.shape[:3])] = 0.0
+        if self.facing:
+            self._turn_with_the_body(base, positions, mask, never)
         source = positions if keep_missing else filled
         series = self.normalizer.normalize(to_features(source, self.root, anchors))
         flat = lambda a: np.ascontiguousarray(a.reshape(B, T, J * 3).transpose(0, 2, 1))
         return flat(series), flat(base), self.model_mask(mask)
 
+    def _turn_with_the_body(self, base: np.ndarray, positions: np.ndarray, mask: np.ndarray, never: np.ndarray) -> None:
+        """In place on the (B, T, J, 3) normalised base: the mean offset of each never-given joint turned, frame
+        by frame, with the heading of the given hips or shoulders (held from the nearest frame that has one),
+        so that a missing limb follows a body that turns during the window. ``positions`` are canonical."""
+        mean, scale = self.normalizer.mean, self.normalizer.scale
+        for b in np.flatnonzero(never.any(axis=1)):
+            joints = [j for j in np.flatnonzero(never[b]) if j != self.root]
+            m = mask[b]
+            across = np.zeros((len(m), 3), np.float32)
+            for left, right in self.facing:
+                both = m[:, left] & m[:, right]
+                across[both] += positions[b, both, left] - positions[b, both, right]
+            known = np.hypot(across[:, 0], across[:, 2]) > 1e-6
+            if not joints or not known.any():
+                continue
+            frames = np.arange(len(m))
+            nearest = np.flatnonzero(known)[np.abs(frames[:, None] - np.flatnonzero(known)[None]).argmin(axis=1)]
+            phi = np.arctan2(across[nearest, 2], across[nearest, 0])  # (T,), 0 at the canonical heading
+            c, s_ = np.cos(phi)[:, None], np.sin(phi)[:, None]
+            x, z = mean[joints, 0][None], mean[joints, 2][None]
+            turned = np.repeat(mean[joints][None], len(m), axis=0)
+            turned[..., 0], turned[..., 2] = c * x - s_ * z, s_ * x + c * z
+            base[b][:, joints] = np.clip((turned - mean[joints]) / scale[joints], -1.5, 1.5)
+
     def decode(self, series: np.ndarray, positions: np.ndarray, mask: np.ndarray) -> np.ndarray:
         """(B, K, T) series -> (B, T, J, 3) positions, the anchor's ground point taken from the given positions,
         given entries copied back exactly."""
         B, K, T = series.shape
+        positions = np.asarray(positions, np.float32)
         feats = self.normalizer.denormalize(np.asarray(series).transpose(0, 2, 1).reshape(B, T, K // 3, 3))
         safe = np.where(mask[..., None], positions, 0.0)
         out = from_features(feats, self.root, ground_origin(safe, self.root, self.anchors(mask)))
+        if self.facing:
+            angles = heading_angles(positions, mask, self.root, self.facing)
+            if angles.any():
+                out = rotate_windows(out, -angles, ground_origin(safe, self.root, self.anchors(mask)))
         return np.where(mask[..., None], positions, out).astype(np.float32)
 
     def to_dict(self) -> dict:
-        return {"normalizer": self.normalizer.to_dict(), "trajectory_joint": self.root}
+        return {"normalizer": self.normalizer.to_dict(), "trajectory_joint": self.root,
+                "facing": [list(p) for p in self.facing]}
 
     @classmethod
     def from_dict(cls, d: dict) -> "Representation":
-        return cls(Normalizer.from_dict(d["normalizer"]), int(d["trajectory_joint"]))
+        return cls(Normalizer.from_dict(d["normalizer"]), int(d["trajectory_joint"]),
+                   tuple(tuple(int(j) for j in p) for p in d.get("facing", ())))

@@ -1272,7 +1272,7 @@ def train_throughput(preset_name: str, data_root=None, batch: int | None = None,
     warm-up) of the full step (generator, both discriminators, classifier), plus its FLOP count per sample."""
 
     from motionsynth.config import preset
-    from motionsynth.datasets import Normalizer, Representation, WindowDataset, collect_labels
+    from motionsynth.datasets import Representation, WindowDataset, collect_labels
     from motionsynth.train import Data, Trainer
 
     cfg = preset(preset_name)
@@ -1282,8 +1282,8 @@ def train_throughput(preset_name: str, data_root=None, batch: int | None = None,
     clips = _clips("cmu", "train", data_root)
     labels = collect_labels(clips)
     ds = WindowDataset(clips, cfg.fps, cfg.model.window, labels)
-    norm = Normalizer.fit(ds.sample(512, np.random.default_rng(0))[0], ds.root)
-    trainer = Trainer(cfg, Data(ds, ds, Representation(norm, ds.root), labels))
+    rep = Representation.fit(ds.sample(512, np.random.default_rng(0))[0], ds.skeleton, ds.root, cfg.train.canonical_heading)
+    trainer = Trainer(cfg, Data(ds, ds, rep, labels))
     batches = [trainer.next_batch() for _ in range(steps + 2)]
     trainer.train_step(batches[0])
     flops = count_flops(lambda: trainer.train_step(batches[1]))

@@ -35,6 +35,22 @@ def kl_generative(posterior: tuple[torch.Tensor, torch.Tensor], prior: tuple[tor
     return gaussian_kl(mu_q.detach(), logvar_q.detach(), *prior).mean()
 
 
+def series_to_positions(series: torch.Tensor, mean: torch.Tensor, scale: torch.Tensor, root: int) -> torch.Tensor:
+    """(B, 3J, T) normalised model series -> (B, 3J, T) joint positions in metres, relative to the anchor's
+    ground point (the inverse of the dataset's features, differentiable and linear). ``mean`` and ``scale`` are
+    the normaliser's (J, 3) arrays as tensors.
+
+    The appearance loss is taken on these positions rather than on the normalised features: there, the root's
+    three channels (whose error moves every joint) weigh as much as any other three, and their normalisation
+    scale is the largest of all, so a model trained on features all but ignores the trajectory that dominates
+    MPJPE."""
+    B, K, T = series.shape
+    feats = (series * scale.reshape(1, K, 1) + mean.reshape(1, K, 1)).view(B, K // 3, 3, T)
+    relative = torch.ones(K // 3, device=series.device, dtype=series.dtype)
+    relative[root] = 0.0
+    return (feats + feats[:, root : root + 1] * relative.view(1, -1, 1, 1)).reshape(B, K, T)
+
+
 def downsample(series: torch.Tensor, length: int) -> torch.Tensor:
     """(B, C, T) -> (B, C, length) by averaging, the ground truth of the coarser output scales."""
     return series if series.shape[-1] == length else F.adaptive_avg_pool1d(series, length)

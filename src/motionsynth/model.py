@@ -4,7 +4,8 @@ discriminators and action classifier used only in training.
 
 Shapes: B batch, T frames (the window), K = 3J pose channels, Z latent channels. Pose series are (B, K, T) with
 channel ``3j + c`` holding coordinate c of joint j, values in (-1, 1) after the dataset's normalisation.
-Every conv and linear layer carries spectral normalisation and starts from an orthogonal initialisation.
+Every conv and linear layer starts from an orthogonal initialisation and carries spectral normalisation (in the
+encoder and decoder only with ``ModelConfig.generator_spectral_norm``, the default).
 """
 
 from __future__ import annotations
@@ -21,11 +22,12 @@ from motionsynth.config import ModelConfig
 LEAK = 0.1
 
 
-def sn_conv(cin: int, cout: int, kernel: int = 3) -> nn.Module:
+def sn_conv(cin: int, cout: int, kernel: int = 3, sn: bool = True) -> nn.Module:
+    """Orthogonally initialised 1D convolution, spectrally normalised unless ``sn`` is False."""
     conv = nn.Conv1d(cin, cout, kernel, padding=kernel // 2)
     nn.init.orthogonal_(conv.weight)
     nn.init.zeros_(conv.bias)
-    return spectral_norm(conv)
+    return spectral_norm(conv) if sn else conv
 
 
 def sn_linear(cin: int, cout: int) -> nn.Module:
@@ -43,9 +45,9 @@ def act(x: torch.Tensor) -> torch.Tensor:
 class StartBlock(nn.Module):
     """First residual block of the encoder and discriminators (paper Fig. 2a): (B, cin, T) -> (B, cout, T)."""
 
-    def __init__(self, cin: int, cout: int):
+    def __init__(self, cin: int, cout: int, sn: bool = True):
         super().__init__()
-        self.conv1, self.conv2, self.skip = sn_conv(cin, cout), sn_conv(cout, cout), sn_conv(cin, cout, 1)
+        self.conv1, self.conv2, self.skip = sn_conv(cin, cout, sn=sn), sn_conv(cout, cout, sn=sn), sn_conv(cin, cout, 1, sn)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.conv2(act(self.conv1(x))) + self.skip(x)
@@ -54,10 +56,10 @@ class StartBlock(nn.Module):
 class ResBlock(nn.Module):
     """Pre-activation residual block (Fig. 2b), optionally halving T by average pooling ("ResBlock down")."""
 
-    def __init__(self, cin: int, cout: int, down: bool = False):
+    def __init__(self, cin: int, cout: int, down: bool = False, sn: bool = True):
         super().__init__()
-        self.conv1, self.conv2 = sn_conv(cin, cout), sn_conv(cout, cout)
-        self.skip = sn_conv(cin, cout, 1) if cin != cout else nn.Identity()
+        self.conv1, self.conv2 = sn_conv(cin, cout, sn=sn), sn_conv(cout, cout, sn=sn)
+        self.skip = sn_conv(cin, cout, 1, sn) if cin != cout else nn.Identity()
         self.down = down
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
@@ -70,13 +72,13 @@ class ActionAdaptiveModulation(nn.Module):
     beta from small convolutions over the condition map (one-hot labels repeated over time + time encoding).
     With ``enabled=False`` it is plain instance normalisation (the "no AAM" ablation)."""
 
-    def __init__(self, channels: int, cond_channels: int, hidden: int = 64, enabled: bool = True):
+    def __init__(self, channels: int, cond_channels: int, hidden: int = 64, enabled: bool = True, sn: bool = True):
         super().__init__()
         self.norm = nn.InstanceNorm1d(channels, affine=False)
         self.enabled = enabled and cond_channels > 0
         if self.enabled:
-            self.shared = sn_conv(cond_channels, hidden)
-            self.gamma, self.beta = sn_conv(hidden, channels), sn_conv(hidden, channels)
+            self.shared = sn_conv(cond_channels, hidden, sn=sn)
+            self.gamma, self.beta = sn_conv(hidden, channels, sn=sn), sn_conv(hidden, channels, sn=sn)
 
     def forward(self, x: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
         """x (B, C, t), cond (B, cond_channels, t) at the same t."""
@@ -90,13 +92,13 @@ class ActionAdaptiveModulation(nn.Module):
 class UpBlock(nn.Module):
     """Decoder residual block (Fig. 2c) with AAM: doubles T when ``up``; (B, cin, t) -> (B, cout, 2t)."""
 
-    def __init__(self, cin: int, cout: int, cond_channels: int, up: bool, use_aam: bool):
+    def __init__(self, cin: int, cout: int, cond_channels: int, up: bool, use_aam: bool, sn: bool = True):
         super().__init__()
         self.up = up
-        self.norm1 = ActionAdaptiveModulation(cin, cond_channels, enabled=use_aam)
-        self.norm2 = ActionAdaptiveModulation(cout, cond_channels, enabled=use_aam)
-        self.conv1, self.conv2 = sn_conv(cin, cout), sn_conv(cout, cout)
-        self.skip = sn_conv(cin, cout, 1)
+        self.norm1 = ActionAdaptiveModulation(cin, cond_channels, enabled=use_aam, sn=sn)
+        self.norm2 = ActionAdaptiveModulation(cout, cond_channels, enabled=use_aam, sn=sn)
+        self.conv1, self.conv2 = sn_conv(cin, cout, sn=sn), sn_conv(cout, cout, sn=sn)
+        self.skip = sn_conv(cin, cout, 1, sn)
 
     def forward(self, x: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
         """cond is given at the output resolution."""
@@ -114,13 +116,13 @@ class Attention(nn.Module):
     Self-attention when ``context`` is None, else cross-attention: queries from x (B, C, t), keys and values from
     context (B, C, t')."""
 
-    def __init__(self, channels: int, heads: int):
+    def __init__(self, channels: int, heads: int, sn: bool = True):
         super().__init__()
         if channels % heads:
             raise ValueError(f"{channels} channels do not split into {heads} heads")
         self.heads = heads
-        self.q, self.k, self.v = sn_conv(channels, channels, 1), sn_conv(channels, channels, 1), sn_conv(channels, channels, 1)
-        self.out = sn_conv(channels, channels, 1)
+        self.q, self.k, self.v = (sn_conv(channels, channels, 1, sn) for _ in range(3))
+        self.out = sn_conv(channels, channels, 1, sn)
         self.scale = nn.Parameter(torch.zeros(1))
 
     def forward(self, x: torch.Tensor, context: torch.Tensor | None = None) -> torch.Tensor:
@@ -163,10 +165,12 @@ class Encoder(nn.Module):
         super().__init__()
         K, J = 3 * cfg.num_joints, cfg.num_joints
         c1, c2 = cfg.widths
-        self.start = StartBlock(K + J, c1)
-        self.down = nn.ModuleList([ResBlock(c1, c2, down=True), ResBlock(c2, c2, down=True), ResBlock(c2, c2, down=True)])
-        self.prior_head = nn.Sequential(ResBlock(c2, c2), nn.LeakyReLU(LEAK), sn_conv(c2, 2 * cfg.latent_channels))
-        self.posterior_head = nn.Sequential(ResBlock(c2, c2), nn.LeakyReLU(LEAK), sn_conv(c2, 2 * cfg.latent_channels))
+        sn = cfg.generator_spectral_norm
+        self.start = StartBlock(K + J, c1, sn)
+        self.down = nn.ModuleList([ResBlock(c1, c2, True, sn), ResBlock(c2, c2, True, sn), ResBlock(c2, c2, True, sn)])
+        self.prior_head = nn.Sequential(ResBlock(c2, c2, sn=sn), nn.LeakyReLU(LEAK), sn_conv(c2, 2 * cfg.latent_channels, sn=sn))
+        self.posterior_head = nn.Sequential(ResBlock(c2, c2, sn=sn), nn.LeakyReLU(LEAK),
+                                            sn_conv(c2, 2 * cfg.latent_channels, sn=sn))
 
     def features(self, series: torch.Tensor, mask: torch.Tensor) -> list[torch.Tensor]:
         """series (B, K, T), mask (B, J, T) -> [(B, C1, T), (B, C2, T/2), (B, C2, T/4), (B, C2, T/8)]."""
@@ -196,13 +200,20 @@ class Decoder(nn.Module):
         self.cfg = cfg
         cond = cfg.num_actions + cfg.num_styles + cfg.time_channels
         self.cond_channels = cond
-        self.inp = sn_conv(cfg.latent_channels, c2)
+        sn = cfg.generator_spectral_norm
+        self.inp = sn_conv(cfg.latent_channels, c2, sn=sn)
         # (in channels, out channels, doubles T) for scales T/8, T/4, T/2, T; inputs carry the previous output.
         specs = [(c2, c2, False), (c2 + K, c2, True), (c2 + K, c2, True), (c2 + K, c1, True)]
-        self.blocks = nn.ModuleList([UpBlock(i, o, cond, up, cfg.use_aam) for i, o, up in specs])
-        self.self_attn = nn.ModuleList([Attention(c2, cfg.attention_heads) for _ in range(3)]) if cfg.use_attention else None
-        self.cross_attn = nn.ModuleList([Attention(c2, cfg.attention_heads) for _ in range(3)]) if cfg.use_attention else None
-        self.to_pose = nn.ModuleList([sn_conv(o, K) for _, o, _ in specs])
+        self.blocks = nn.ModuleList([UpBlock(i, o, cond, up, cfg.use_aam, sn) for i, o, up in specs])
+        attention = lambda: nn.ModuleList([Attention(c2, cfg.attention_heads, sn) for _ in range(3)])
+        self.self_attn = attention() if cfg.use_attention else None
+        self.cross_attn = attention() if cfg.use_attention else None
+        self.to_pose = nn.ModuleList([sn_conv(o, K, sn=sn) for _, o, _ in specs])
+        if cfg.residual and not sn:
+            # Zero output weights: a fresh decoder returns the base exactly and learns what to add to it (a
+            # spectrally normalised layer cannot start at zero, hence the learnable scale below).
+            for conv in self.to_pose:
+                nn.init.zeros_(conv.weight)
         # A learnable scale per output on the residual. It starts at 1: started near 0 (ReZero-style) it was
         # driven to 0 within a few hundred steps, before the decoder had learnt anything useful to add.
         self.residual_scale = nn.Parameter(torch.ones(len(specs))) if cfg.residual else None

@@ -248,7 +248,8 @@ class Synthesizer:
         Where the first (last) frame is not wholly given, ``margin`` missing frames are added before (after)
         the clip, so that the clip's own ends come from the middle of a window; they are cut off again. Windows
         overlap by ``context + margin`` frames: window i + 1 is conditioned on ``context`` frames of window i
-        that lie at least ``margin`` frames before its end, and re-synthesises the ``margin`` frames after them.
+        that lie at least ``margin`` frames before its end, and re-synthesises the ``margin`` frames after them,
+        cross-fading from window i's draft of those frames to its own.
         """
         W, C, M = self.window, self.context, self._margin
         T = mask.shape[0]
@@ -265,13 +266,16 @@ class Synthesizer:
 
     def seams(self, mask: np.ndarray | int) -> np.ndarray:
         """Frames of a request (``(T, J)`` mask, or T for generation) where a new window's synthesis takes over:
-        frame ``b`` comes from window i (i >= 1) and frame ``b - 1`` from window i - 1 (or from the given frames
-        it was conditioned on). Empty for requests that fit one window."""
+        frame ``b`` is the first that window i (i >= 1) changes, frame ``b - 1`` comes from window i - 1 (or from
+        the given frames it was conditioned on), and frames ``b .. b + margin - 1`` cross-fade from the one to
+        the other. Empty for requests that fit one window."""
         if isinstance(mask, (int, np.integer)):
             mask = np.zeros((int(mask), self.skeleton.num_joints), bool)
         lead, _, starts = self._plan(np.asarray(mask, bool))
         T = np.asarray(mask).shape[0]
-        b = np.array([s + self.context - lead for s in starts[1:]], dtype=np.int64)
+        # Window i + 1 changes nothing before window i's margin (it may start earlier than s + W - C - M: the
+        # last window is placed to end with the clip).
+        b = np.array([s + self.window - self._margin - lead for s in starts[:-1]], dtype=np.int64)
         return b[(b > 0) & (b < T)]
 
     @torch.no_grad()
@@ -286,6 +290,7 @@ class Synthesizer:
         msk[lead:lead + T] = mask
         out = np.repeat(pos[None], K, axis=0)  # (K, T_pad, J, 3): grows as windows are synthesised
         done = np.repeat(msk[None], K, axis=0)  # entries known so far (given, or synthesised and kept)
+        drafted = np.zeros(T_pad, bool)  # frames a window has synthesised (kept or not)
         gen = torch.Generator(device="cpu")
         gen.manual_seed(int(seed) if seed is not None else int(torch.randint(0, 2**31 - 1, (1,)).item()))
         act = torch.full((K,), action, dtype=torch.long, device=self.device)
@@ -301,7 +306,17 @@ class Synthesizer:
             result = self._sample(torch.from_numpy(series), torch.from_numpy(model_mask), act, sty, noise,
                                   temperature, torch.from_numpy(base))
             synth = self.representation.decode(result, win_pos, win_mask)
-            out[:, s:s + W] = synth
+            # The previous window's last `margin` frames (drafted, not kept) cross-fade into this window's
+            # version of them, so that the hand-over spreads over `margin` frames instead of one.
+            overlap = drafted[s:s + W] & ~done[0, s:s + W].all(axis=-1)
+            w = np.ones(W, np.float32)
+            if overlap.any():
+                first = int(np.argmax(overlap))
+                x = (np.arange(W) - first + 1.0) / (M + 1.0)  # 1/(M+1) .. M/(M+1) over the margin
+                ramp = {"linear": x, "smooth": x * x * (3 - 2 * x), "none": np.ones(W)}[CROSS_FADE]
+                w[overlap] = ramp[overlap]
+            out[:, s:s + W] = w[None, :, None, None] * synth + (1 - w[None, :, None, None]) * out[:, s:s + W]
+            drafted[s:s + W] = True
             # Keep all but the window's last `margin` frames; the next window redoes those.
             keep = W if i == len(starts) - 1 else W - M
             done[:, s:s + keep] = True
@@ -316,6 +331,9 @@ class Synthesizer:
         out = self.model.sample(series.to(dev), mask.to(dev), action, style, temperature=temperature,
                                 base=base.to(dev), noise=noise)
         return out.cpu().numpy()
+
+
+CROSS_FADE = "smooth"
 
 
 def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu") -> Synthesizer:

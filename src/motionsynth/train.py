@@ -25,7 +25,7 @@ from torch.nn.parallel import DistributedDataParallel as DDP
 from motionsynth import checkpoint as ckpt
 from motionsynth import losses as L
 from motionsynth.config import Config
-from motionsynth.datasets import (DATASET_FPS, Normalizer, Representation, WindowDataset, collect_labels,
+from motionsynth.datasets import (DATASET_FPS, Representation, WindowDataset, collect_labels,
                                   dataset_name, load_clips)
 from motionsynth.masks import MaskSampler
 from motionsynth.model import CVAE, ActionClassifier, Discriminator
@@ -59,13 +59,13 @@ def prepare_data(cfg: Config, data_root: str | Path | None = None, verbose: bool
     train = WindowDataset(train_clips, cfg.fps, cfg.model.window, labels)
     test = WindowDataset(test_clips, cfg.fps, cfg.model.window, labels, root=train.root)
     windows, _ = train.sample(4096, np.random.default_rng(12345), rotate=cfg.train.rotate)
-    normalizer = Normalizer.fit(windows, train.root)
+    representation = Representation.fit(windows, train.skeleton, train.root, cfg.train.canonical_heading)
     if verbose:
         print(f"data {cfg.data}: {len(train)} train clips ({train.num_windows} windows), {len(test)} test clips "
               f"({test.num_windows} windows) at {cfg.fps:g} fps, window {cfg.model.window}; labels "
               f"{ {k: len(v) for k, v in labels.items()} }; skipped as too short: "
               f"{len(train.skipped)} train, {len(test.skipped)} test ({time.time() - t0:.1f} s)")
-    return Data(train, test, Representation(normalizer, train.root), labels)
+    return Data(train, test, representation, labels)
 
 
 def resolve_fps(cfg: Config) -> Config:
@@ -90,11 +90,11 @@ def init_distributed() -> Dist:
     if "WORLD_SIZE" not in os.environ or int(os.environ["WORLD_SIZE"]) <= 1:
         return Dist()
     backend = "nccl" if torch.cuda.is_available() else "gloo"
-    dist.init_process_group(backend)
-    d = Dist(dist.get_rank(), dist.get_world_size(), int(os.environ.get("LOCAL_RANK", 0)))
+    local_rank = int(os.environ.get("LOCAL_RANK", 0))
     if torch.cuda.is_available():
-        torch.cuda.set_device(d.local_rank)
-    return d
+        torch.cuda.set_device(local_rank)  # before the group forms, so NCCL binds each rank to its own GPU
+    dist.init_process_group(backend)
+    return Dist(dist.get_rank(), dist.get_world_size(), local_rank)
 
 
 # ------------------------------------------------------------------------------------------------ trainer
@@ -166,6 +166,16 @@ class Trainer:
         }
 
     # -------------------------------------------------------------------------------- one step
+    def appearance_space(self, series: list[torch.Tensor]) -> list[torch.Tensor]:
+        """The series in which the appearance loss is measured: positions in units of ``appearance_unit_m``
+        metres, or the normalised features themselves (the paper) when that is 0."""
+        unit = self.cfg.train.appearance_unit_m
+        if not unit:
+            return series
+        norm = self.data.representation.normalizer
+        mean, scale = (torch.from_numpy(a).to(self.device) for a in (norm.mean, norm.scale))
+        return [L.series_to_positions(s, mean, scale, self.data.representation.root) / unit for s in series]
+
     def _world_share(self, local: list[torch.Tensor]) -> list[torch.Tensor] | None:
         """Under DDP, the global sums of per-rank counts divided by the world size (None in one process).
 
@@ -190,11 +200,12 @@ class Trainer:
                                  noise=batch["noise"], base=batch["base"])
             visible_ratio = mask.float().mean(dim=(1, 2))
             logs: dict[str, torch.Tensor] = {}
-            logs["app_rec"] = L.appearance_loss(out["rec"], x)
+            logs["app_rec"] = L.appearance_loss(self.appearance_space(out["rec"]), self.appearance_space([x])[0])
             logs["kl_rec"] = L.kl_reconstructive(out["posterior"], visible_ratio)
             if tc.two_branch:
                 sums = self._world_share([L.downsample(m, o.shape[-1]).sum() for o in out["gen"]])
-                logs["app_gen"] = L.appearance_loss(out["gen"], x, weight=m, weight_sums=sums)
+                logs["app_gen"] = L.appearance_loss(self.appearance_space(out["gen"]), self.appearance_space([x])[0],
+                                                    weight=m, weight_sums=sums)
                 logs["kl_gen"] = L.kl_generative(out["posterior"], out["prior"])
                 fake = m * x + (1 - m) * out["gen"][-1]
             else:  # one-branch CVAE: z from the posterior only, the prior pulled towards it
@@ -246,8 +257,8 @@ class Trainer:
     @torch.no_grad()
     def validate(self, max_windows: int | None = None) -> dict[str, dict[str, float]]:
         """MPJPE (mm) on the missing entries of fixed test windows, for every task of VALIDATION_TASKS, next to
-        its baseline on the same windows and masks. The model's figure is the first of one sample per window
-        (seeded), i.e. what a user gets with ``samples=1, seed=0``."""
+        its baseline on the same windows and masks. ``model_mm`` scores one sample per window (seeded, as a user
+        gets with ``samples=1, seed=0``), ``prior_mean_mm`` the synthesis at the prior's mean (temperature 0)."""
         from motionsynth import baselines
         from motionsynth.masks import parse_mask
 
@@ -261,13 +272,15 @@ class Trainer:
         gen = torch.Generator(device=self.device).manual_seed(0)
         for name, spec, frames, baseline in VALIDATION_TASKS:
             mask = np.stack([parse_mask(spec, self.cfg.model.window, skel) for _ in windows])
-            pred = []
+            pred: dict[float, list[np.ndarray]] = {1.0: [], 0.0: []}
             for i in range(0, len(windows), 64):
                 w, mk = windows[i : i + 64], mask[i : i + 64]
                 series, base, model_mask = self.encode(w, mk)
-                out = self.model.sample(series, model_mask, generator=gen, base=base)
-                pred.append(self.data.representation.decode(out.cpu().numpy(), w, mk))
-            pred = np.concatenate(pred)
+                eps = torch.randn((len(w), self.cfg.model.latent_channels, self.cfg.model.window // 8),
+                                  generator=gen, device=self.device)
+                for temperature, out in pred.items():
+                    y = self.model.sample(series, model_mask, base=base, temperature=temperature, noise=eps)
+                    out.append(self.data.representation.decode(y.cpu().numpy(), w, mk))
             base = getattr(baselines, baseline)(windows, mask)
             score = ~mask
             if frames is not None:
@@ -275,7 +288,8 @@ class Trainer:
                 keep[:, frames] = True
                 score = score & keep
             err = lambda p: float(np.linalg.norm(p - windows, axis=-1)[score].mean() * 1000.0)
-            results[name] = {"model_mm": err(pred), f"{baseline}_mm": err(base), "windows": len(windows)}
+            results[name] = {"model_mm": err(np.concatenate(pred[1.0])), "prior_mean_mm": err(np.concatenate(pred[0.0])),
+                             f"{baseline}_mm": err(base), "windows": len(windows)}
         self.model.train()
         return results
 
@@ -414,7 +428,7 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
                     log_file.write(json.dumps({"step": trainer.step, "validation": val}) + "\n")
                     log_file.flush()
                     bar.write(f"step {trainer.step} validation (mm on missing entries): " + "; ".join(
-                        f"{t}: model {r['model_mm']:.1f} vs {[v for k, v in r.items() if k.endswith('_mm') and k != 'model_mm'][0]:.1f}"
+                        f"{t}: model {r['model_mm']:.1f} (mean z {r['prior_mean_mm']:.1f}) vs {baseline_mm(r):.1f}"
                         for t, r in val.items()))
                 if trainer.step % tc.checkpoint_every == 0 or trainer.step == tc.steps:
                     trainer.save(run_dir, {"validation": val} if val else None)
@@ -427,6 +441,11 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
         if ddp.world > 1:
             dist.destroy_process_group()
     return trainer
+
+
+def baseline_mm(result: dict[str, float]) -> float:
+    """The baseline's figure in one task's validation result."""
+    return next(v for k, v in result.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm"))
 
 
 def validate_checkpoint(checkpoint: str | Path, data_root: str | Path | None = None,

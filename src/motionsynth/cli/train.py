@@ -71,8 +71,9 @@ def run_validate(args: argparse.Namespace) -> int:
         return 0
     print(f"{result['checkpoint']} (step {result['step']}, {result['data']} test split, {result['fps']:g} fps, "
           f"window {result['window']}): MPJPE on the missing entries, mm")
-    print(f"{'task':<20} {'windows':>7} {'model':>8} {'baseline':>22}")
+    print(f"{'task':<20} {'windows':>7} {'sample':>8} {'mean z':>8} {'baseline':>22}")
     for task, r in result["tasks"].items():
-        (bname, bval), = [(k[:-3], v) for k, v in r.items() if k.endswith("_mm") and k != "model_mm"]
-        print(f"{task:<20} {r['windows']:>7} {r['model_mm']:>8.1f} {bval:>8.1f} {bname:>13}")
+        (bname, bval), = [(k[:-3], v) for k, v in r.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")]
+        print(f"{task:<20} {r['windows']:>7} {r['model_mm']:>8.1f} {r['prior_mean_mm']:>8.1f} {bval:>8.1f} {bname:>13}")
+    print("sample: one sample per window (seed 0); mean z: the prior's mean (temperature 0)")
     return 0
