@@ -126,6 +126,13 @@ def plots(results: dict[str, ev.EvalResult], out: Path) -> list[tuple[str, str]]
     import matplotlib.pyplot as plt
 
     made = []
+
+    def save(fig, name: str, caption: str) -> None:
+        fig.tight_layout()
+        fig.savefig(out / name, dpi=110)
+        plt.close(fig)
+        made.append((name, caption))
+
     r = results.get("cmu-predict")
     if r is not None:
         fig, axes = plt.subplots(1, len(r.curves), figsize=(6 * len(r.curves), 4), squeeze=False)
@@ -139,10 +146,7 @@ def plots(results: dict[str, ev.EvalResult], out: Path) -> list[tuple[str, str]]
             top.set_xlabel("published label, ms (assumes 25 fps)")
             ax.grid(alpha=0.3)
             ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(out / "cmu_predict_error_vs_horizon.png", dpi=110)
-        plt.close(fig)
-        made.append(("cmu_predict_error_vs_horizon.png", "cmu-predict: MPJPE against the prediction horizon"))
+        save(fig, "cmu_predict_error_vs_horizon.png", "cmu-predict: MPJPE against the prediction horizon")
     r = results.get("bandai-inbetween")
     if r is not None:
         fig, axes = plt.subplots(1, 2, figsize=(11, 4))
@@ -154,10 +158,7 @@ def plots(results: dict[str, ev.EvalResult], out: Path) -> list[tuple[str, str]]
             ax.grid(alpha=0.3)
         axes[0].legend(fontsize=8)
         fig.suptitle("bandai-inbetween: error against gap length")
-        fig.tight_layout()
-        fig.savefig(out / "bandai_inbetween_error_vs_gap.png", dpi=110)
-        plt.close(fig)
-        made.append(("bandai_inbetween_error_vs_gap.png", "bandai-inbetween: L2P and MPJPE against the gap length"))
+        save(fig, "bandai_inbetween_error_vs_gap.png", "bandai-inbetween: L2P and MPJPE against the gap length")
     r = results.get("action-generation")
     if r is not None:
         fig, ax = plt.subplots(figsize=(6, 4.5))
@@ -173,11 +174,8 @@ def plots(results: dict[str, ev.EvalResult], out: Path) -> list[tuple[str, str]]
         ax.set_title("action-generation: diversity against accuracy")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(out / "action_generation_diversity_vs_accuracy.png", dpi=110)
-        plt.close(fig)
-        made.append(("action_generation_diversity_vs_accuracy.png",
-                     "action-generation: diversity against recognition accuracy (temperatures of the prior)"))
+        save(fig, "action_generation_diversity_vs_accuracy.png",
+             "action-generation: diversity against recognition accuracy (temperatures of the prior)")
     r = results.get("completion")
     if r is not None:
         for name, d in r.data.items():
@@ -192,10 +190,7 @@ def plots(results: dict[str, ev.EvalResult], out: Path) -> list[tuple[str, str]]
             ax.set_ylabel("MPJPE on missing entries, mm")
             ax.set_title(f"completion [{name}]")
             ax.legend(fontsize=8)
-            fig.tight_layout()
-            fig.savefig(out / f"completion_{name}.png", dpi=110)
-            plt.close(fig)
-            made.append((f"completion_{name}.png", f"completion [{name}]: error per mask"))
+            save(fig, f"completion_{name}.png", f"completion [{name}]: error per mask")
     return made
 
 

@@ -7,12 +7,16 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
+from motionsynth.train import baseline_of  # noqa: E402
 
 
 def main() -> None:
@@ -43,8 +47,8 @@ def main() -> None:
         for i, task in enumerate(val[0]["validation"]):
             rows = [e["validation"][task] for e in val]
             ax2.plot(vsteps, [r["model_mm"] for r in rows], color=colours[i % 10], label=f"{task}: model")
-            (bkey,) = [k for k in rows[0] if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")]
-            ax2.axhline(rows[-1][bkey], color=colours[i % 10], ls="--", lw=1, label=f"{task}: {bkey[:-3]}")
+            bname, bval = baseline_of(rows[-1])
+            ax2.axhline(bval, color=colours[i % 10], ls="--", lw=1, label=f"{task}: {bname}")
         ax2.set_yscale("log")
         ax2.set_xlabel("step")
         ax2.set_ylabel("MPJPE on missing entries (mm, log)")

@@ -293,21 +293,25 @@ def facing_pairs(skeleton: Skeleton, root: int) -> list[tuple[int, int]]:
     return [(a, b) for a, b in pairs if a is not None and b is not None]
 
 
+def across_vectors(positions: np.ndarray, mask: np.ndarray, pairs: Sequence[tuple[int, int]]
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """(B, T, 3) sum over ``pairs`` given at each frame of left minus right, and the (B, T) frames where its
+    horizontal part is long enough to give a heading. Missing entries are never read (they may be NaN)."""
+    across = np.zeros(positions.shape[:2] + (3,), np.float32)
+    for left, right in pairs:
+        both = (mask[..., left] & mask[..., right])[..., None]
+        across += np.where(both, positions[..., left, :] - positions[..., right, :], 0.0)
+    return across, np.hypot(across[..., 0], across[..., 2]) > 1e-6
+
+
 def heading_angles(positions: np.ndarray, mask: np.ndarray, root: int, pairs: Sequence[tuple[int, int]]) -> np.ndarray:
     """(B,) yaw of each window: the angle of the horizontal left-minus-right vector of ``pairs`` at the first
     frame where the root and at least one pair are given (0 where there is none). Rotating by it with
     :func:`rotate_about_y` turns that vector to +x."""
-    B = positions.shape[0]
-    angles = np.zeros(B, np.float32)
-    for b in range(B):
-        m = mask[b]
-        for t in np.flatnonzero(m[:, root]):
-            across = sum((positions[b, t, left] - positions[b, t, right] for left, right in pairs
-                          if m[t, left] and m[t, right]), np.zeros(3, np.float32))
-            if np.hypot(across[0], across[2]) > 1e-6:
-                angles[b] = np.arctan2(across[2], across[0])
-                break
-    return angles
+    across, known = across_vectors(positions, mask, pairs)
+    usable = known & mask[..., root]
+    first = across[np.arange(len(across)), usable.argmax(axis=1)]
+    return np.where(usable.any(axis=1), np.arctan2(first[:, 2], first[:, 0]), 0.0).astype(np.float32)
 
 
 def rotate_windows(positions: np.ndarray, angles: np.ndarray, pivots: np.ndarray) -> np.ndarray:
@@ -390,36 +394,33 @@ class Representation:
         # repair, generation, a missing root) starts from its mean offset to the root (0 after normalisation), a
         # pose the decoder's bounded residual can move from. The shipped models are trained this way; its given
         # positions still come back unchanged in `decode`.
-        never = ~self.model_mask(mask).any(axis=1)  # (B, J)
+        model_mask = self.model_mask(mask)
+        never = ~model_mask.any(axis=1)  # (B, J)
         base[np.broadcast_to(never[:, None, :], base.shape[:3])] = 0.0
         if self.facing:
             self._turn_with_the_body(base, positions, mask, never)
         source = positions if keep_missing else filled
         series = self.normalizer.normalize(to_features(source, self.root, anchors))
         flat = lambda a: np.ascontiguousarray(a.reshape(B, T, J * 3).transpose(0, 2, 1))
-        return flat(series), flat(base), self.model_mask(mask)
+        return flat(series), flat(base), model_mask
 
     def _turn_with_the_body(self, base: np.ndarray, positions: np.ndarray, mask: np.ndarray, never: np.ndarray) -> None:
         """In place on the (B, T, J, 3) normalised base: the mean offset of each never-given joint turned, frame
         by frame, with the heading of the given hips or shoulders (held from the nearest frame that has one),
         so that a missing limb follows a body that turns during the window. ``positions`` are canonical."""
         mean, scale = self.normalizer.mean, self.normalizer.scale
+        across, known = across_vectors(positions, mask, self.facing)
+        frames = np.arange(mask.shape[1])
         for b in np.flatnonzero(never.any(axis=1)):
             joints = [j for j in np.flatnonzero(never[b]) if j != self.root]
-            m = mask[b]
-            across = np.zeros((len(m), 3), np.float32)
-            for left, right in self.facing:
-                both = m[:, left] & m[:, right]
-                across[both] += positions[b, both, left] - positions[b, both, right]
-            known = np.hypot(across[:, 0], across[:, 2]) > 1e-6
-            if not joints or not known.any():
+            if not joints or not known[b].any():
                 continue
-            frames = np.arange(len(m))
-            nearest = np.flatnonzero(known)[np.abs(frames[:, None] - np.flatnonzero(known)[None]).argmin(axis=1)]
-            phi = np.arctan2(across[nearest, 2], across[nearest, 0])  # (T,), 0 at the canonical heading
+            seen = np.flatnonzero(known[b])
+            nearest = seen[np.abs(frames[:, None] - seen[None]).argmin(axis=1)]
+            phi = np.arctan2(across[b, nearest, 2], across[b, nearest, 0])  # (T,), 0 at the canonical heading
             c, s_ = np.cos(phi)[:, None], np.sin(phi)[:, None]
             x, z = mean[joints, 0][None], mean[joints, 2][None]
-            turned = np.repeat(mean[joints][None], len(m), axis=0)
+            turned = np.repeat(mean[joints][None], len(frames), axis=0)
             turned[..., 0], turned[..., 2] = c * x - s_ * z, s_ * x + c * z
             base[b][:, joints] = np.clip((turned - mean[joints]) / scale[joints], -1.5, 1.5)
 
@@ -429,12 +430,12 @@ class Representation:
         B, K, T = series.shape
         positions = np.asarray(positions, np.float32)
         feats = self.normalizer.denormalize(np.asarray(series).transpose(0, 2, 1).reshape(B, T, K // 3, 3))
-        safe = np.where(mask[..., None], positions, 0.0)
-        out = from_features(feats, self.root, ground_origin(safe, self.root, self.anchors(mask)))
+        origin = ground_origin(np.where(mask[..., None], positions, 0.0), self.root, self.anchors(mask))
+        out = from_features(feats, self.root, origin)
         if self.facing:
             angles = heading_angles(positions, mask, self.root, self.facing)
             if angles.any():
-                out = rotate_windows(out, -angles, ground_origin(safe, self.root, self.anchors(mask)))
+                out = rotate_windows(out, -angles, origin)
         return np.where(mask[..., None], positions, out).astype(np.float32)
 
     def to_dict(self) -> dict:

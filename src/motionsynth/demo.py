@@ -24,6 +24,7 @@ import numpy as np
 
 from motionsynth.masks import describe_mask, parse_mask
 from motionsynth.motion import Motion
+from motionsynth.train import baseline_of
 
 #: Demo task keys, in page order.
 TASK_NAMES = ("prediction", "inbetweening", "keyframes", "limb_repair", "recovery", "generation")
@@ -252,8 +253,8 @@ def _model_info(synth) -> str:
         out += ("<p class='sub'>Validation at this step (mean error on the missing entries of held-out windows, "
                 "mm; lower is better):</p><table><tr><th>task</th><th>model</th><th>baseline</th></tr>")
         for name, v in val.items():
-            base = [(k, x) for k, x in v.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")]
-            b = f"{base[0][1]:.1f} ({base[0][0][:-3].replace('_', ' ')})" if base else "-"
+            base = baseline_of(v)
+            b = f"{base[1]:.1f} ({base[0].replace('_', ' ')})" if base else "-"
             out += f"<tr><td>{_e(name)}</td><td>{v.get('model_mm', float('nan')):.1f}</td><td>{_e(b)}</td></tr>"
         out += "</table>"
         worse = [name for name, v in val.items() if _beats_baseline(v) is False]
@@ -267,10 +268,10 @@ def _model_info(synth) -> str:
 
 def _beats_baseline(v: dict) -> bool | None:
     """Whether a validation entry's model error is below its baseline's (None when it has no baseline)."""
-    base = [x for k, x in v.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")]
-    if not base or "model_mm" not in v:
+    base = baseline_of(v)
+    if base is None or "model_mm" not in v:
         return None
-    return bool(v["model_mm"] < 0.98 * base[0])
+    return bool(v["model_mm"] < 0.98 * base[1])
 
 
 def _example_html(ex: Example) -> str:

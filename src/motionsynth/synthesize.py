@@ -313,8 +313,7 @@ class Synthesizer:
             if overlap.any():
                 first = int(np.argmax(overlap))
                 x = (np.arange(W) - first + 1.0) / (M + 1.0)  # 1/(M+1) .. M/(M+1) over the margin
-                ramp = {"linear": x, "smooth": x * x * (3 - 2 * x), "none": np.ones(W)}[CROSS_FADE]
-                w[overlap] = ramp[overlap]
+                w[overlap] = (x * x * (3 - 2 * x))[overlap]  # smoothstep: no velocity kink where it starts or ends
             out[:, s:s + W] = w[None, :, None, None] * synth + (1 - w[None, :, None, None]) * out[:, s:s + W]
             drafted[s:s + W] = True
             # Keep all but the window's last `margin` frames; the next window redoes those.
@@ -331,9 +330,6 @@ class Synthesizer:
         out = self.model.sample(series.to(dev), mask.to(dev), action, style, temperature=temperature,
                                 base=base.to(dev), noise=noise)
         return out.cpu().numpy()
-
-
-CROSS_FADE = "smooth"
 
 
 def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu") -> Synthesizer:

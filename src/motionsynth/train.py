@@ -200,12 +200,12 @@ class Trainer:
                                  noise=batch["noise"], base=batch["base"])
             visible_ratio = mask.float().mean(dim=(1, 2))
             logs: dict[str, torch.Tensor] = {}
-            logs["app_rec"] = L.appearance_loss(self.appearance_space(out["rec"]), self.appearance_space([x])[0])
+            target = self.appearance_space([x])[0]
+            logs["app_rec"] = L.appearance_loss(self.appearance_space(out["rec"]), target)
             logs["kl_rec"] = L.kl_reconstructive(out["posterior"], visible_ratio)
             if tc.two_branch:
                 sums = self._world_share([L.downsample(m, o.shape[-1]).sum() for o in out["gen"]])
-                logs["app_gen"] = L.appearance_loss(self.appearance_space(out["gen"]), self.appearance_space([x])[0],
-                                                    weight=m, weight_sums=sums)
+                logs["app_gen"] = L.appearance_loss(self.appearance_space(out["gen"]), target, weight=m, weight_sums=sums)
                 logs["kl_gen"] = L.kl_generative(out["posterior"], out["prior"])
                 fake = m * x + (1 - m) * out["gen"][-1]
             else:  # one-branch CVAE: z from the posterior only, the prior pulled towards it
@@ -428,7 +428,7 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
                     log_file.write(json.dumps({"step": trainer.step, "validation": val}) + "\n")
                     log_file.flush()
                     bar.write(f"step {trainer.step} validation (mm on missing entries): " + "; ".join(
-                        f"{t}: model {r['model_mm']:.1f} (mean z {r['prior_mean_mm']:.1f}) vs {baseline_mm(r):.1f}"
+                        f"{t}: model {r['model_mm']:.1f} (mean z {r['prior_mean_mm']:.1f}) vs {baseline_of(r)[1]:.1f}"
                         for t, r in val.items()))
                 if trainer.step % tc.checkpoint_every == 0 or trainer.step == tc.steps:
                     trainer.save(run_dir, {"validation": val} if val else None)
@@ -443,9 +443,11 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
     return trainer
 
 
-def baseline_mm(result: dict[str, float]) -> float:
-    """The baseline's figure in one task's validation result."""
-    return next(v for k, v in result.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm"))
+def baseline_of(result: dict[str, float]) -> tuple[str, float] | None:
+    """(name, mm) of the baseline in one task's validation result, e.g. ("zero_velocity", 202.1); None when it
+    has none. Every other ``*_mm`` entry is the model's (``model_mm``, ``prior_mean_mm``)."""
+    return next(((k[:-3], v) for k, v in result.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")),
+                None)
 
 
 def validate_checkpoint(checkpoint: str | Path, data_root: str | Path | None = None,

@@ -63,7 +63,7 @@ def run(args: argparse.Namespace) -> int:
 def run_validate(args: argparse.Namespace) -> int:
     import json
 
-    from motionsynth.train import validate_checkpoint
+    from motionsynth.train import baseline_of, validate_checkpoint
 
     result = validate_checkpoint(args.checkpoint, args.data_root, args.max_windows)
     if args.json:
@@ -73,7 +73,7 @@ def run_validate(args: argparse.Namespace) -> int:
           f"window {result['window']}): MPJPE on the missing entries, mm")
     print(f"{'task':<20} {'windows':>7} {'sample':>8} {'mean z':>8} {'baseline':>22}")
     for task, r in result["tasks"].items():
-        (bname, bval), = [(k[:-3], v) for k, v in r.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")]
+        bname, bval = baseline_of(r)
         print(f"{task:<20} {r['windows']:>7} {r['model_mm']:>8.1f} {r['prior_mean_mm']:>8.1f} {bval:>8.1f} {bname:>13}")
     print("sample: one sample per window (seed 0); mean z: the prior's mean (temperature 0)")
     return 0
