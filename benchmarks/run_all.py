@@ -164,6 +164,10 @@ def plots(results: dict[str, ev.EvalResult], out: Path) -> list[tuple[str, str]]
         fig, ax = plt.subplots(figsize=(6, 4.5))
         c = r.curves
         ax.plot(c["diversity"], c["accuracy"], marker="o", label="model (temperature sweep)")
+        prior = [v for name, v in r.data["methods"].items() if "conditional prior" in name]
+        if prior:
+            ax.plot([v["diversity"] for v in prior], [v["accuracy"] for v in prior], marker="s", ls="--",
+                    label="model, z from the conditional prior (same temperatures)")
         for t, x, y in zip(c["temperature"], c["diversity"], c["accuracy"]):
             ax.annotate(f"T={t:g}", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
         for name, v in r.data["methods"].items():

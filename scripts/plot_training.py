@@ -1,6 +1,10 @@
 """Plot a training run's loss curves and validation errors from its log.jsonl.
 
     python scripts/plot_training.py RUN_DIR --out docs/training_cmu.png
+    python scripts/plot_training.py FIRST_RUN FINE_TUNED_RUN --out docs/training_cmu.png
+
+Several runs (a run and the runs fine-tuned from it, in order) are drawn as one curve: each later run replaces
+the earlier runs' entries from its first step on, and a dotted line marks where it starts.
 """
 
 from __future__ import annotations
@@ -21,15 +25,24 @@ from motionsynth.train import baseline_of  # noqa: E402
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run_dir")
+    ap.add_argument("run_dir", nargs="+")
     ap.add_argument("--out", required=True)
     ap.add_argument("--title", default=None)
     args = ap.parse_args()
-    train, val = [], []
-    for line in (Path(args.run_dir) / "log.jsonl").read_text().splitlines():
-        entry = json.loads(line)
-        (val if "validation" in entry else train).append(entry)
+    train, val, starts = [], [], []
+    for run in args.run_dir:
+        entries = [json.loads(line) for line in (Path(run) / "log.jsonl").read_text().splitlines()]
+        if not entries:
+            continue
+        first = entries[0]["step"]
+        if train or val:
+            starts.append(first)
+        train = [e for e in train if e["step"] < first] + [e for e in entries if "validation" not in e]
+        val = [e for e in val if e["step"] < first] + [e for e in entries if "validation" in e]
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.2))
+    for ax in (ax1, ax2):
+        for step in starts:
+            ax.axvline(step, color="grey", ls=":", lw=1)
     steps = [e["step"] for e in train]
     for key, label in (("app_rec", "appearance, reconstructive"), ("app_gen", "appearance, generative"),
                        ("kl_rec", "KL reconstructive"), ("kl_gen", "KL generative"), ("adv", "adversarial (G)"),
@@ -54,7 +67,7 @@ def main() -> None:
         ax2.set_ylabel("MPJPE on missing entries (mm, log)")
         ax2.set_title("validation on the test split (dashed: baseline)")
         ax2.legend(fontsize=6.5, ncol=2)
-    fig.suptitle(args.title or str(args.run_dir))
+    fig.suptitle(args.title or " + ".join(args.run_dir))
     fig.tight_layout()
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(args.out, dpi=90)

@@ -20,6 +20,7 @@ import json
 import shutil
 import sys
 import tempfile
+from dataclasses import fields
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -30,7 +31,7 @@ from motionsynth.config import Config, preset  # noqa: E402
 
 #: Record entries kept in a shipped checkpoint (everything else is training state).
 KEEP = ("format", "version", "config", "skeleton", "representation", "labels", "fps", "window", "step",
-        "code_revision", "data", "validation")
+        "code_revision", "data", "validation", "initialised_from", "latent_bank", "validation_code_revision")
 
 #: What each shipped name is trained on, and the terms the weights inherit from it.
 DATASETS = {
@@ -87,23 +88,43 @@ def newest_checkpoint(path: Path) -> Path:
 
 
 def training_command(record: dict) -> str:
-    """The ``motionsynth train`` command that rebuilds the record's configuration (flags that differ from the
-    preset's defaults, plus data, preset and steps)."""
+    """The ``motionsynth train`` command(s) that rebuild the record's configuration: data, preset and steps, the
+    flags for fields that differ from the preset's defaults (``--set`` for those without a flag of their own),
+    and, for a fine-tuned run, first the command of the run it was initialised from (``then`` between them)."""
     cfg = Config.from_dict(record["config"])
     base = preset(cfg.preset) if cfg.preset in ("cpu", "paper") else Config()
     args = ["motionsynth", "train", "--data", cfg.data, "--preset", cfg.preset, "--steps", str(cfg.train.steps)]
-    for flag, name in (("--batch-size", "batch_size"), ("--lr", "lr"), ("--seed", "seed")):
-        if getattr(cfg.train, name) != getattr(base.train, name):
-            args += [flag, str(getattr(cfg.train, name))]
-    if not cfg.train.two_branch:
-        args.append("--one-branch")
-    if not cfg.model.use_aam:
-        args.append("--no-aam")
-    if not cfg.model.use_attention:
-        args.append("--no-attention")
-    if cfg.train.w_adversarial == 0:
-        args.append("--no-adversarial")
-    return " ".join(args + ["--out", "RUN_DIR"])
+    flags = {"batch_size": "--batch-size", "lr": "--lr", "seed": "--seed"}
+    switches = {("train", "two_branch"): (False, "--one-branch"), ("model", "use_aam"): (False, "--no-aam"),
+                ("model", "use_attention"): (False, "--no-attention")}
+    # Fields that follow from the data or only steer logging and checkpoints.
+    ignored = {"num_joints", "num_actions", "num_styles", "steps", "log_every", "val_every", "checkpoint_every",
+               "keep_checkpoints"}
+    for section in ("model", "train"):
+        ours, theirs = getattr(cfg, section), getattr(base, section)
+        for f in fields(ours):
+            value = getattr(ours, f.name)
+            if f.name in ignored or value == getattr(theirs, f.name):
+                continue
+            if (section, f.name) in switches and value == switches[section, f.name][0]:
+                args.append(switches[section, f.name][1])
+            elif section == "train" and f.name == "w_adversarial" and value == 0:
+                args.append("--no-adversarial")
+            elif section == "train" and f.name in flags:
+                args += [flags[f.name], str(value)]
+            else:
+                text = str(value).lower() if isinstance(value, bool) else ",".join(map(str, value)) if isinstance(
+                    value, (tuple, list)) else str(value)
+                args += ["--set", f"{section}.{f.name}={text}"]
+    lineage = record.get("initialised_from")
+    if not lineage:
+        return " ".join(args + ["--out", "RUN_DIR"])
+    earlier = training_command({"config": lineage["config"], "initialised_from": lineage.get("initialised_from")})
+    earlier = earlier.replace("RUN_DIR", f"RUN_DIR_{lineage['step']}")
+    stopped = lineage["config"]["train"]["steps"] != lineage["step"]
+    args += ["--init-from", f"RUN_DIR_{lineage['step']}/{Path(lineage['checkpoint']).name}"]
+    return (earlier + (f" (stopped at step {lineage['step']})" if stopped else "") + ", then "
+            + " ".join(args + ["--out", "RUN_DIR"]))
 
 
 def shipped_record(record: dict, name: str, source: Path, command: str | None) -> dict:
@@ -118,12 +139,20 @@ def shipped_record(record: dict, name: str, source: Path, command: str | None) -
     return out
 
 
-def ship(source: Path, name: str, dest_root: Path, command: str | None = None, max_mb: float = 25.0) -> Path:
-    """Copy checkpoint ``source`` to ``dest_root/name`` (atomically); returns the new folder."""
+def ship(source: Path, name: str, dest_root: Path, command: str | None = None, max_mb: float = 25.0,
+         data_root: Path | None = None) -> Path:
+    """Copy checkpoint ``source`` to ``dest_root/name`` (atomically); returns the new folder. With ``data_root``
+    the record's validation is measured again with this code (as ``motionsynth validate`` does), rather than
+    kept from the training run, whose code may have built the bases differently."""
     record = ckpt.load_record(source)
     if record.get("data") != name and not str(record.get("data", "")).startswith(name):
         raise ckpt.CheckpointError(f"{source} was trained on data {record.get('data')!r}, not {name!r}")
     new = shipped_record(record, name, source, command)
+    if data_root is not None:
+        from motionsynth.train import validate_checkpoint
+
+        new["validation"] = validate_checkpoint(source, data_root)["tasks"]
+        new["validation_code_revision"] = ckpt.code_revision()
     text = json.dumps(new, indent=1)
     size = (source / ckpt.MODEL_FILE).stat().st_size + len(text.encode())
     if size > max_mb * 1e6:
@@ -157,10 +186,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--dest", type=Path, default=REPO / "src" / "motionsynth" / "checkpoints",
                    help="folder of shipped checkpoints")
     p.add_argument("--max-mb", type=float, default=25.0, help="refuse checkpoints larger than this")
+    p.add_argument("--validate", type=Path, default=None, metavar="DATA_ROOT",
+                   help="measure the record's validation again with this code on the data under DATA_ROOT")
     args = p.parse_args(argv)
     try:
         source = newest_checkpoint(args.source)
-        dest = ship(source, args.name, args.dest, args.command, args.max_mb)
+        dest = ship(source, args.name, args.dest, args.command, args.max_mb, args.validate)
     except ckpt.CheckpointError as e:
         print(f"ship_checkpoint: error: {e}", file=sys.stderr)
         return 2

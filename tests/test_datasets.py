@@ -8,7 +8,7 @@ import pytest
 import torch
 
 from motionsynth import losses as L
-from motionsynth.datasets import (Representation, WindowDataset, facing_pairs, heading_angles, load_clips,
+from motionsynth.datasets import (Normalizer, Representation, WindowDataset, facing_pairs, heading_angles, load_clips,
                                   rotate_about_y, rotate_windows, to_features)
 from motionsynth.masks import parse_mask
 
@@ -127,3 +127,82 @@ def test_a_missing_limb_turns_with_the_body(rep: Representation, windows: np.nda
     turned = np.arctan2(offset[:, 2], offset[:, 0]) - np.arctan2(mean[2], mean[0])
     np.testing.assert_allclose(np.hypot(offset[:, 0], offset[:, 2]), np.hypot(mean[0], mean[2]), rtol=1e-4)
     np.testing.assert_allclose(np.angle(np.exp(1j * (turned - spin))), 0.0, atol=1e-3)
+
+
+def test_a_missing_limb_hangs_from_its_given_parent(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    """With ``attached_limbs`` a never-given joint starts at the given parent's position plus the mean
+    parent-to-joint offset, chained down a missing limb; so when the body leans, the base of a missing arm
+    moves with the given shoulder instead of staying where an upright body would hold it."""
+    sk = cmu.skeleton
+    attached = Representation(rep.normalizer, rep.root, rep.facing, tuple(sk.parents))
+    arm = [j for j in sk.part("left_arm") if sk.parents[j] not in sk.part("left_arm")]
+    lean = windows.copy()
+    upper = [j for j in range(sk.num_joints) if sk.rest_positions()[j, 1] > sk.rest_positions()[rep.root, 1] + 0.1]
+    lean[:, :, upper] += np.array([0.3, -0.2, 0.0], np.float32)  # the upper body moved forward and down
+    mask = np.stack([parse_mask("joints:left_arm", 64, sk)] * len(lean))
+    decode = lambda r: r.decode(r.encode(lean, mask)[1], lean, mask)
+    top = arm[0]  # the first missing joint of the arm: its parent is given
+    parent = sk.parents[top]
+    for r, follows in ((attached, True), (rep, False)):
+        placed = decode(r)
+        gap = placed[:, :, top] - placed[:, :, parent]
+        upright = np.linalg.norm(gap - (windows[:, :, top] - windows[:, :, parent]), axis=-1).mean()
+        assert (upright < 0.15) == follows, upright  # from the moved shoulder: about the arm's usual offset
+    # Chained: every missing joint of the arm sits at its parent plus the mean offset between the two.
+    placed = decode(attached)
+    for j in sk.part("left_arm"):
+        p = sk.parents[j]
+        if p in sk.part("left_arm"):
+            length = np.linalg.norm(placed[:, :, j] - placed[:, :, p], axis=-1)
+            mean_length = np.linalg.norm(rep.normalizer.mean[j] - rep.normalizer.mean[p])
+            # (shorter at the few frames where the base reaches the clip at +-1.5 normalised units)
+            assert np.mean(np.abs(length - mean_length) <= 1e-3 * mean_length + 1e-5) > 0.95
+
+
+def test_attached_limbs_change_only_never_given_joints(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    attached = Representation(rep.normalizer, rep.root, rep.facing, tuple(cmu.skeleton.parents))
+    for spec in ("predict:10", "inbetween:10:30", "random:0.5:seed=0", "full"):
+        mask = np.stack([parse_mask(spec, 64, cmu.skeleton)] * len(windows))
+        np.testing.assert_array_equal(attached.encode(windows, mask)[1], rep.encode(windows, mask)[1])
+    d = attached.to_dict()
+    assert Representation.from_dict(d).parents == tuple(cmu.skeleton.parents)
+    d.pop("parents")
+    assert Representation.from_dict(d).parents == ()  # records written before it: offsets from the root
+
+
+def test_a_joint_missing_after_its_last_given_frame_travels_with_the_root(rep: Representation, cmu: WindowDataset):
+    """Outside its given frames a joint keeps its offset to the root, which may be known there, instead of its
+    position: a hand last seen at frame 20 of a body that walks on 4 mm a frame stays at the body's side."""
+    J = cmu.skeleton.num_joints
+    pose = cmu.sample(1, np.random.default_rng(3), rotate=False)[0][0, 0]  # one (J, 3) pose
+    walk = np.stack([pose + np.array([0.004 * t, 0.0, 0.0], np.float32) for t in range(64)])[None]
+    hand = cmu.skeleton.index("lwrist")
+    mask = np.ones((1, 64, J), bool)
+    mask[0, 21:, hand] = False  # given up to frame 20
+    mask[0, :5, hand] = False  # and from frame 5
+    # No heading turn, and a wide normalisation, so that no feature reaches the base's clip at +-1.5.
+    plain = Representation(Normalizer(rep.normalizer.mean, rep.normalizer.scale * 10), rep.root)
+    _, base, _ = plain.encode(walk, mask)
+    placed = plain.decode(base, walk, mask)[0]
+    np.testing.assert_allclose(placed[:, hand], walk[0, :, hand], atol=1e-5)  # the walk's own hand
+    # Linear interpolation of the position alone would have held it at frame 20's (and frame 5's) place.
+    held = walk[0, 20, hand]
+    assert np.linalg.norm(placed[63, hand] - held) > 0.15
+
+
+def test_the_limb_turn_also_reads_half_pairs(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    """With parents, a missing left arm and right leg (no whole hip or shoulder pair) still turn with the body:
+    the heading comes from the left hip and the pelvis, the thorax and the right shoulder."""
+    sk = cmu.skeleton
+    attached = Representation(rep.normalizer, rep.root, rep.facing, tuple(sk.parents))
+    names = [(sk.joint_names[a], sk.joint_names[b]) for a, b in attached._turn_pairs()]
+    assert names == [("lhip", "rhip"), ("lshoulder", "rshoulder"), ("lhip", "hips"), ("hips", "rhip"),
+                     ("lshoulder", "thorax"), ("thorax", "rshoulder")]
+    still = np.repeat(windows[0, :1], 64, axis=0)
+    window = rotate_about_y(still, -np.pi / 2, rep.root)[None]  # the whole window turned a quarter
+    mask = parse_mask("joints:left_arm,right_leg", 64, sk)[None]
+    placed = [r.decode(r.encode(window, mask)[1], window, mask)[0] for r in (attached, rep)]
+    shoulder, thorax = sk.index("lshoulder"), sk.index("thorax")  # the shoulder sits to the side of the thorax
+    truth = window[0, :, shoulder] - window[0, :, thorax]
+    errors = [np.linalg.norm((p[:, shoulder] - p[:, thorax]) - truth, axis=-1).mean() for p in placed]
+    assert errors[0] < 0.5 * errors[1] and errors[1] > 0.12, errors  # not turned: on the canonical side

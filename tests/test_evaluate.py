@@ -16,7 +16,7 @@ from motionsynth.cli import main
 from motionsynth.config import preset
 from motionsynth.datasets import Normalizer, Representation, WindowDataset, collect_labels, load_clips
 from motionsynth.formats.expmap import CMU_OFFSETS_X70, CMU_PARENTS
-from motionsynth.model import CVAE
+from motionsynth.model import CVAE, LatentBank
 from motionsynth.synthesize import load
 
 
@@ -42,7 +42,11 @@ def _tiny_checkpoint(folder, name, clips, fps):
     record = {"config": cfg.to_dict(), "skeleton": skel.to_dict(), "labels": labels, "fps": fps, "window": 64,
               "representation": Representation(norm, ds.root).to_dict(), "step": 0, "code_revision": "test",
               "data": name}
-    save_checkpoint(folder, {f"model.{k}": v for k, v in model.state_dict().items()}, record)
+    # A latent bank of random codes, 3 per action (or 3 unlabelled), for generation from nothing.
+    actions = torch.arange(max(cfg.model.num_actions, 1)).repeat_interleave(3) - int(cfg.model.num_actions == 0)
+    mu = torch.randn(len(actions), 8, 8, generator=torch.Generator().manual_seed(1))
+    bank = LatentBank(mu, torch.full_like(mu, -1.0), actions, torch.full_like(actions, -1))
+    save_checkpoint(folder, {**{f"model.{k}": v for k, v in model.state_dict().items()}, **bank.to_tensors()}, record)
     return str(folder)
 
 
@@ -210,6 +214,24 @@ def test_synthesize_batch_equals_the_api(data_root, cmu_ckpt):
     assert not np.allclose(batch[0, 0, 10:], batch[0, 1, 10:])  # samples differ where nothing is given
 
 
+def test_synthesize_batch_equals_the_api_where_nothing_is_given(data_root, cmu_ckpt):
+    """Windows with nothing given draw z from the latent bank, in the batch as in `complete` (same draws), each
+    with its own action; windows with given frames in the same batch use the conditional prior."""
+    synth = load(cmu_ckpt)
+    assert synth.latents is not None
+    seq = ev.read_cmu_protocol_file(data_root / "cmu_mocap/test/walking/walking_1.txt")
+    windows = np.stack([seq.global_m[10:45], np.zeros((35, 38, 3), np.float32), np.zeros((35, 38, 3), np.float32)])
+    mask = np.zeros((3, 35, 38), bool)
+    mask[0, :10] = True
+    actions = [0, 2, 5]
+    batch = ev.synthesize_batch(synth, windows, mask, samples=2, seed=3, action=np.array(actions))
+    for b in range(3):
+        api = synth.complete(windows[b], mask[b], action=synth.actions[actions[b]], samples=2, seed=3)
+        for k in range(2):
+            np.testing.assert_allclose(batch[b, k], api[k].positions, atol=1e-5)
+    assert not np.allclose(batch[1], batch[2], atol=1e-3)  # another action, other codes
+
+
 def test_nearest_neighbour_shifted_finds_a_window_moved_on_the_ground():
     rng = np.random.default_rng(0)
     pool = rng.normal(size=(20, 8, 4, 3)).astype(np.float32)
@@ -263,7 +285,9 @@ def test_bandai_protocols_run_on_a_few_windows(capsys, data_root, bandai_ckpt, t
                     str(data_root), "--max-windows", "20", "--samples", "2", "--recognizer", str(rec_dir),
                     "--temperatures", "0,1")
     methods = out["data"]["methods"]
-    assert set(methods) >= {"real test windows (ceiling)", "model (temperature 0)", "model (temperature 1)"}
+    assert set(methods) >= {"real test windows (ceiling)", "model (temperature 0)", "model (temperature 1)",
+                            "model, conditional prior (temperature 1)"}  # the checkpoint has a latent bank
+    assert methods["model (temperature 1)"] != methods["model, conditional prior (temperature 1)"]
     assert out["data"]["pairs"] == 70 and out["data"]["test_windows"] == 20
     assert methods["real test windows (ceiling)"]["FID_test"] == 0.0
 

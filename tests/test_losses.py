@@ -6,6 +6,7 @@ import math
 
 import pytest
 import torch
+import torch.nn.functional as F
 from torch.distributions import Normal, kl_divergence
 
 from motionsynth import losses as L
@@ -169,3 +170,34 @@ def test_classifier_loss_count_override():
     labels = torch.tensor([1, -1])
     # one known label of loss ln 4; divided by an explicit count of 2 (DDP: global count / world size)
     assert L.classifier_loss(logits, labels, count=t(2.0)).item() == pytest.approx(math.log(4) / 2)
+
+
+def test_velocity_loss_hand_computed():
+    """One channel, T = 4: output 0 1 3 6 (steps 1 2 3) against target 0 0 0 0; at T/2 the averages 0.5 4.5
+    (step 4). Sum over scales: 2 + 4 = 6; weighted, only steps between two weighted frames count."""
+    out = torch.tensor([[[0.0, 1.0, 3.0, 6.0]]])
+    target = torch.zeros(1, 1, 4)
+    coarse = F.avg_pool1d(out, 2)
+    assert L.velocity_loss([coarse, out], target).item() == pytest.approx(4.0 + 2.0)
+    w = torch.tensor([[[1.0, 1.0, 0.0, 1.0]]])
+    assert L.velocity_loss([out], target, weight=w).item() == pytest.approx(1.0)  # only the step 0 -> 1
+    shifted = target + 5.0  # a constant offset has no velocity
+    assert L.velocity_loss([out], shifted).item() == pytest.approx(L.velocity_loss([out], target).item())
+
+
+def test_speed_loss_compares_mean_speeds_on_missing_frames_only():
+    """Joint 0 moves 1 unit a frame along x in the output and 2 along z in the target: speeds 1 and 2, whatever
+    the direction, so the loss is 1; joint 1 is given everywhere and does not count."""
+    T = 5
+    out = torch.zeros(1, 6, T)
+    target = torch.zeros(1, 6, T)
+    out[0, 0] = torch.arange(T, dtype=torch.float32)
+    target[0, 2] = 2 * torch.arange(T, dtype=torch.float32)
+    target[0, 3] = 10 * torch.arange(T, dtype=torch.float32)  # joint 1 differs wildly, but is given
+    missing = torch.zeros(1, 6, T)
+    missing[0, :3] = 1.0
+    assert L.speed_loss(out, target, missing).item() == pytest.approx(1.0)
+    assert L.speed_loss(out, target, torch.zeros_like(missing)).item() == 0.0  # nothing missing: nothing to hold
+    phase = torch.zeros(1, 6, T)
+    phase[0, 0] = torch.arange(T, dtype=torch.float32) + 3.0  # same speed, another place: no loss
+    assert L.speed_loss(phase, out, missing).item() == pytest.approx(0.0)

@@ -16,7 +16,7 @@ from torch.nn.utils.parametrizations import _SpectralNorm
 from motionsynth.config import ModelConfig
 from motionsynth.formats.expmap import CMU_SKELETON
 from motionsynth.masks import parse_mask
-from motionsynth.model import CVAE, ActionClassifier, Discriminator, one_hot
+from motionsynth.model import CVAE, ActionClassifier, Discriminator, LatentBank, one_hot
 
 J = CMU_SKELETON.num_joints
 K = 3 * J
@@ -263,3 +263,58 @@ def test_window_must_divide_by_eight():
         replace(tiny(), window=30)
     with pytest.raises(ValueError, match="divisible by 8"):
         ModelConfig(window=36)
+
+
+# ---------------------------------------------------------------------------------------------- latent bank
+def bank(n_per: dict[tuple[int, int], int], Z: int = 4, t: int = 2) -> LatentBank:
+    """A bank whose codes' means are their index, so that draws can be traced back."""
+    labels = [pair for pair, n in n_per.items() for _ in range(n)]
+    mu = torch.arange(len(labels), dtype=torch.float32)[:, None, None].expand(-1, Z, t).clone()
+    return LatentBank(mu, torch.full_like(mu, -2.0), torch.tensor([a for a, _ in labels]),
+                      torch.tensor([s for _, s in labels]))
+
+
+def test_latent_bank_draws_codes_with_the_requested_labels():
+    b = bank({(0, 0): 3, (0, 1): 2, (1, 0): 4, (-1, -1): 1})
+    assert b.candidates(0, 1).tolist() == [3, 4]
+    assert b.candidates(1).tolist() == [5, 6, 7, 8]
+    assert b.candidates(1, 1).tolist() == [5, 6, 7, 8]  # no code has both: those with the action
+    assert b.candidates(5).tolist() == list(range(10))  # an action without codes: every code
+    assert b.candidates().tolist() == list(range(10))
+    mu, logvar = b.draw(200, 0, 0, generator=torch.Generator().manual_seed(0))
+    assert mu.shape == logvar.shape == (200, 4, 2)
+    assert set(mu[:, 0, 0].long().tolist()) == {0, 1, 2}  # all of them, and only them
+    again = b.draw(200, 0, 0, generator=torch.Generator().manual_seed(0))[0]
+    torch.testing.assert_close(mu, again)
+
+
+def test_latent_bank_round_trips_through_tensors_and_refuses_bad_shapes():
+    b = bank({(2, -1): 3})
+    tensors = b.to_tensors()
+    assert sorted(tensors) == ["latents.action", "latents.logvar", "latents.mu", "latents.style"]
+    back = LatentBank.from_tensors({**tensors, "model.x": torch.zeros(1)})
+    for k in ("mu", "logvar", "action", "style"):
+        torch.testing.assert_close(getattr(back, k), getattr(b, k))
+    assert LatentBank.from_tensors({"model.x": torch.zeros(1)}) is None
+    with pytest.raises(ValueError, match="do not fit"):
+        LatentBank(b.mu, b.logvar[:2], b.action, b.style)
+
+
+def test_sample_from_a_given_prior_uses_its_gaussian():
+    """``prior`` replaces the conditional prior: at temperature 0 two different priors give different outputs,
+    and the same prior the output of its mean, whatever the given entries say about the prior."""
+    torch.manual_seed(0)
+    model = CVAE(tiny()).eval()
+    for conv in model.decoder.to_pose:  # a decoder that does something with z
+        torch.nn.init.normal_(conv.weight, std=0.3)
+    x = torch.rand(B, K, 32) * 2 - 1
+    mask = torch.zeros(B, 32, J, dtype=torch.bool)
+    zero = (torch.zeros(B, 8, 4), torch.zeros(B, 8, 4))
+    one = (torch.ones(B, 8, 4), torch.zeros(B, 8, 4))
+    a = model.sample(x, mask, temperature=0.0, prior=zero)
+    b = model.sample(x * 0.5, mask, temperature=0.0, prior=zero)
+    c = model.sample(x, mask, temperature=0.0, prior=one)
+    torch.testing.assert_close(a, b)
+    assert (a - c).abs().max() > 1e-3
+    mu, logvar = model.posterior(x, mask)
+    assert mu.shape == logvar.shape == (B, 8, 4)

@@ -111,6 +111,24 @@ def test_generate_lengths(synth):
     assert synth.generate(None, frames=10, samples=1, seed=0)[0].num_frames == 10  # shorter than a window
 
 
+def test_generation_draws_its_first_window_from_the_latent_bank(synth, clip, monkeypatch):
+    """The shipped model carries posterior codes for every action; a window with nothing known draws z from
+    those of the requested action (only the first window of a generation: later ones are conditioned on the
+    frames before them), and a request with given frames never does."""
+    bank = synth.latents
+    assert bank is not None and set(bank.action.tolist()) == set(range(len(synth.actions)))
+    calls = []
+    draw = bank.draw
+    monkeypatch.setattr(bank, "draw", lambda count, action=-1, style=-1, generator=None:
+                        calls.append((count, action, style)) or draw(count, action, style, generator))
+    synth.generate("running", frames=3 * synth.window, samples=2, seed=0)
+    assert calls == [(2, synth.actions.index("running"), -1)]
+    calls.clear()
+    synth.complete(clip, "predict:20", samples=2, seed=0)
+    synth.complete(clip, "joints:left_arm", samples=2, seed=0)
+    assert calls == []
+
+
 def test_array_input_and_mask_array(synth, clip):
     mask = parse_mask("inbetween:10:30", T, synth.skeleton)
     out = synth.complete(clip.positions, mask, samples=1, seed=0)[0]
@@ -214,15 +232,39 @@ def test_sixty_seconds_have_no_seams(synth):
     assert jump.max() <= max(1.5 * elsewhere.max(), floor), found
 
 
+def joint_speed(positions: np.ndarray) -> np.ndarray:
+    """(T - 1,) mean joint speed, metres a frame."""
+    return np.linalg.norm(np.diff(positions, axis=0), axis=-1).mean(axis=1)
+
+
+def test_long_motions_keep_moving(synth, clip):
+    """A guard against the shipped model's old failure, a figure that comes to a standstill once windows are
+    chained (60 s of generated walking moved its root 0.9 m in all, at 0.3 mm/frame): now 60 s of walking
+    travel at least 10 m (13 to 40 m for seeds 0-2), their first half averages at least 5 mm/frame, and 20 s
+    predicted from a walking clip still move at 40 % of the clip's speed in their last 5 s (50-80 % measured).
+    See benchmarks/bench_long_motion.py for the whole picture."""
+    root = synth.skeleton.root
+    for seed in (0, 1, 2):
+        m = synth.generate("walking", seconds=60, samples=1, seed=seed)[0].positions
+        path = np.linalg.norm(np.diff(m[:, root, [0, 2]], axis=0), axis=-1).sum()
+        assert path > 10.0, (seed, path)
+        assert joint_speed(m[:1800]).mean() > 5e-3, seed
+    given = joint_speed(clip.positions).mean()
+    for m in synth.predict(clip, frames=int(20 * synth.fps), samples=2, seed=0, action="walking"):
+        assert joint_speed(m.positions[-300:]).mean() > 0.4 * given
+
+
 def test_seams_are_where_a_window_takes_over(synth):
     """`seams` names the first frame each later window changes, also when the last window is placed early to
-    end with the clip (100 frames: windows at 0, 40 and 52 of the padded clip; the last one changes nothing
-    before frame 88). Frames before a seam are final once their window is done: a longer request with the
-    same seed, whose windows there are the same, returns the same frames."""
-    assert synth.seams(100).tolist() == [48, 88]
-    assert synth.seams(200).tolist() == [48, 88, 128, 168]
+    end with the clip (100 frames, padded by 8 frames at each end: windows at 0, 32 and 52 of the padded clip,
+    each handing over through a 16-frame margin; the last one changes nothing before frame 72). Frames before a
+    seam are final once their window is done: a longer request with the same seed, whose windows there are the
+    same, returns the same frames."""
+    assert synth._margin == 16 and synth.context == 16
+    assert synth.seams(100).tolist() == [40, 72]
+    assert synth.seams(200).tolist() == [40, 72, 104, 136, 168]
     short, long = (synth.generate("walking", frames=n, samples=1, seed=5)[0].positions for n in (100, 200))
-    np.testing.assert_array_equal(short[:88], long[:88])
+    np.testing.assert_array_equal(short[:72], long[:72])
     assert len(synth.seams(synth.window // 2)) == 0
 
 

@@ -92,6 +92,47 @@ def test_train_step_logs_every_loss(data: Data):
     assert set(one_branch.train_step(one_branch.next_batch())) == {"app_rec", "kl_rec", "kl_gen", "total"}
 
 
+def test_optional_losses_join_the_total(data: Data):
+    trainer = Trainer(tiny_config(w_velocity=3.0, w_speed=7.0), data)
+    logs = trainer.train_step(trainer.next_batch())
+    assert {"vel_rec", "vel_gen", "speed_gen"} <= set(logs)
+    tc = trainer.cfg.train
+    expected = (tc.w_appearance * (logs["app_rec"] + logs["app_gen"]) + tc.w_kl * (logs["kl_rec"] + logs["kl_gen"])
+                + 3.0 * (logs["vel_rec"] + logs["vel_gen"]) + 7.0 * logs["speed_gen"]
+                + tc.w_adversarial * logs["adv"] + tc.w_feature_matching * logs["fm"] + tc.w_classifier * logs["cls_g"])
+    assert logs["total"] == pytest.approx(expected, rel=1e-5)
+
+
+def test_learning_rate_falls_to_a_tenth_over_the_last_steps(data: Data):
+    trainer = Trainer(tiny_config(steps=10, lr_decay_steps=4), data)
+    lr = trainer.cfg.train.lr
+    seen = []
+    for _ in range(10):
+        trainer.train_step(trainer.next_batch())
+        seen.append([g["lr"] for opt in (trainer.opt_g, trainer.opt_d) for g in opt.param_groups])
+    expected = [lr] * 6 + [lr * (1 - 0.9 * k / 4) for k in (1, 2, 3, 4)]
+    for step_lrs, want in zip(seen, expected):
+        assert step_lrs == pytest.approx([want] * len(step_lrs))
+
+
+def test_every_checkpoint_carries_a_latent_bank(data: Data, tmp_path: Path):
+    """The posterior codes of training windows with nothing given, per label, for generation from nothing; the
+    record says how many, and the synthesiser loads them."""
+    from motionsynth.synthesize import load
+
+    trainer = Trainer(tiny_config(), data)
+    run_steps(trainer, 1)
+    folder = trainer.save(tmp_path / "run")
+    tensors = ckpt.load_tensors(folder)
+    n = ckpt.load_record(folder)["latent_bank"]["codes"]
+    assert tensors["latents.mu"].shape == (n, 8, 4) == tensors["latents.logvar"].shape
+    actions = tensors["latents.action"]
+    assert set(actions.tolist()) == set(range(len(data.labels["action"])))  # every action has codes
+    assert max((actions == a).sum() for a in actions.unique()) <= 32
+    synth = load(folder)
+    assert synth.latents is not None and len(synth.latents) == n
+
+
 # ------------------------------------------------------------------------------------------------ resumption
 def test_resume_reproduces_the_uninterrupted_run_exactly(data: Data, tmp_path: Path):
     # A: 6 steps, checkpointed after step 3 (as the training loop does)
@@ -325,6 +366,28 @@ def test_cli_resume_from_a_corrupt_checkpoint_is_one_clear_line(small_root: Path
     assert done.returncode == 2, done.stdout + done.stderr
     assert "Traceback" not in done.stderr
     assert f"{model} is corrupt or truncated" in done.stderr
+
+
+def test_cli_init_from_fine_tunes_under_new_settings(small_root: Path, uninterrupted: Path, tmp_path: Path):
+    """--init-from starts a new run from another run's checkpoint (weights, optimiser, step) under this
+    command's settings, and the record keeps where it came from."""
+    out = tmp_path / "tuned"
+    source = uninterrupted / "step-0000006"
+    done = subprocess.run(cli_train(small_root, out, "--steps", "8", "--init-from", str(source),
+                                    "--set", "train.w_velocity=5"), env=ENV, capture_output=True, text=True,
+                          timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert f"initialised from {source} at step 6" in done.stdout
+    assert sorted(p.name for p in out.glob("step-*")) == ["step-0000008"]
+    record = ckpt.load_record(out)
+    assert record["step"] == 8 and record["config"]["train"]["w_velocity"] == 5.0
+    lineage = record["initialised_from"]
+    assert lineage["checkpoint"] == str(source) and lineage["step"] == 6
+    assert lineage["config"]["train"]["w_velocity"] == 0.0
+    assert json.loads((out / "config.json").read_text())["train"]["w_velocity"] == 5.0
+    both = subprocess.run(cli_train(small_root, out, "--steps", "8", "--init-from", str(source), "--resume"),
+                          env=ENV, capture_output=True, text=True, timeout=600)
+    assert both.returncode != 0 and "--resume and --init-from exclude each other" in both.stderr
 
 
 # ------------------------------------------------------------------------------------------------ DDP

@@ -48,6 +48,11 @@ class TrainConfig:
     # Not in the paper: the appearance L1 on joint positions in units of this many metres (see
     # losses.series_to_positions); 0 keeps the paper's L1 on the normalised features.
     appearance_unit_m: float = 0.0
+    # Not in the paper: an L1 on frame-to-frame differences (same space and paths as the appearance loss).
+    w_velocity: float = 0.0
+    # Not in the paper: the generative path's mean joint speed on the missing entries held to the data's
+    # (losses.speed_loss), so that windows chained into long motions do not run down.
+    w_speed: float = 0.0
     w_kl: float = 20.0 * 4  # times the number of output scales, as in the authors' code
     w_adversarial: float = 1.0  # 0 switches the discriminators off entirely
     w_feature_matching: float = 1.0
@@ -57,6 +62,9 @@ class TrainConfig:
     # Not in the paper: turn every window to face one way where its heading is first given
     # (datasets.Representation.facing).
     canonical_heading: bool = False
+    # Not in the paper: a joint given at no frame starts from its mean offset to its parent, chained down from
+    # the nearest given ancestor, rather than from its mean offset to the root (datasets.Representation).
+    attached_limbs: bool = False
     seed: int = 0
     log_every: int = 10
     val_every: int = 500
@@ -64,6 +72,8 @@ class TrainConfig:
     keep_checkpoints: int = 2
     val_windows: int = 256
     grad_clip: float = 10.0
+    # The last lr_decay_steps steps of the run (up to ``steps``) lower the learning rates linearly to a tenth.
+    lr_decay_steps: int = 0
     bf16: bool = False  # mixed precision on GPUs
 
     def __post_init__(self) -> None:
@@ -115,3 +125,32 @@ def preset(name: str) -> Config:
 
 def with_overrides(cfg: Config, **train_overrides: Any) -> Config:
     return replace(cfg, train=replace(cfg.train, **{k: v for k, v in train_overrides.items() if v is not None}))
+
+
+def set_option(cfg: Config, assignment: str) -> Config:
+    """Apply one ``section.field=value`` assignment (e.g. ``train.w_velocity=20``, ``model.use_aam=false``),
+    the value parsed as the field's type; errors name the known fields."""
+    key, sep, text = assignment.partition("=")
+    section, _, name = key.strip().partition(".")
+    target = {"model": cfg.model, "train": cfg.train}.get(section)
+    if not sep or target is None or not name:
+        raise ValueError(f"--set {assignment!r}: expected model.FIELD=VALUE or train.FIELD=VALUE")
+    known = {f.name: f for f in fields(target)}
+    if name not in known:
+        raise ValueError(f"--set {assignment!r}: {section} has no field {name!r}; known: {', '.join(sorted(known))}")
+    current = getattr(target, name)
+    text = text.strip()
+    try:
+        if isinstance(current, bool):
+            if text.lower() not in ("true", "false", "1", "0"):
+                raise ValueError(text)
+            value: Any = text.lower() in ("true", "1")
+        elif isinstance(current, tuple):
+            value = tuple(type(current[0])(v) for v in text.strip("()").split(","))
+        else:
+            value = type(current)(text)
+    except ValueError:
+        raise ValueError(f"--set {assignment!r}: {text!r} is not a valid {type(current).__name__} "
+                         f"(now {current!r})") from None
+    setattr(target, name, value)
+    return cfg

@@ -342,13 +342,18 @@ class Representation:
     # model never has to learn every heading. Empty (as in checkpoints written before it existed) keeps windows
     # in their own heading.
     facing: tuple[tuple[int, int], ...] = ()
+    # The skeleton's parent of each joint: a joint given at no frame starts from its mean offset to its parent
+    # (`_place_never_given`). Empty (older checkpoints): from its mean offset to the root.
+    parents: tuple[int, ...] = ()
 
     @classmethod
-    def fit(cls, windows: np.ndarray, skeleton: Skeleton, root: int, canonical_heading: bool = True) -> "Representation":
+    def fit(cls, windows: np.ndarray, skeleton: Skeleton, root: int, canonical_heading: bool = True,
+            attached_limbs: bool = False) -> "Representation":
         """Fit the normalisation on (N, T, J, 3) training windows (turned to the canonical heading first)."""
         facing = tuple(facing_pairs(skeleton, root)) if canonical_heading else ()
+        parents = tuple(int(p) for p in skeleton.parents) if attached_limbs else ()
         rep = cls(Normalizer(np.zeros((skeleton.num_joints, 3), np.float32), np.ones((skeleton.num_joints, 3), np.float32)),
-                  root, facing)
+                  root, facing, parents)
         full = np.ones(windows.shape[:3], bool)
         rep.normalizer = Normalizer.fit(rep.canonical(windows, full)[0], root)
         return rep
@@ -388,6 +393,7 @@ class Representation:
         filled = np.where(mask[..., None], positions, 0.0).astype(np.float32)
         if has_any.any():
             filled[has_any] = linear_interpolation(filled[has_any], mask[has_any]).astype(np.float32)
+            self._extrapolate_with_the_root(filled, mask)
         # Clipped to the range the tanh outputs can reach back from: a base far outside it is a bad guess anyway.
         base = np.clip(self.normalizer.normalize(to_features(filled, self.root, anchors)), -1.5, 1.5)
         # A joint with no known feature in the window (given at no frame where the root is given too: limb
@@ -397,32 +403,83 @@ class Representation:
         model_mask = self.model_mask(mask)
         never = ~model_mask.any(axis=1)  # (B, J)
         base[np.broadcast_to(never[:, None, :], base.shape[:3])] = 0.0
-        if self.facing:
-            self._turn_with_the_body(base, positions, mask, never)
+        if self.facing or self.parents:
+            self._place_never_given(base, positions, mask, never)
         source = positions if keep_missing else filled
         series = self.normalizer.normalize(to_features(source, self.root, anchors))
         flat = lambda a: np.ascontiguousarray(a.reshape(B, T, J * 3).transpose(0, 2, 1))
         return flat(series), flat(base), model_mask
 
-    def _turn_with_the_body(self, base: np.ndarray, positions: np.ndarray, mask: np.ndarray, never: np.ndarray) -> None:
-        """In place on the (B, T, J, 3) normalised base: the mean offset of each never-given joint turned, frame
-        by frame, with the heading of the given hips or shoulders (held from the nearest frame that has one),
-        so that a missing limb follows a body that turns during the window. ``positions`` are canonical."""
+    def _extrapolate_with_the_root(self, filled: np.ndarray, mask: np.ndarray) -> None:
+        """In place on (B, T, J, 3) interpolated positions: before a joint's first given frame and after its
+        last, hold its offset to the (interpolated) root rather than its position, so that a joint known only
+        in some frames travels on with the body where the root is known longer. Without this a limb that is
+        missing after the frames a window is conditioned on (a long limb repair, window by window) stays where
+        it was last seen while the body walks away (measured: the repaired arm of a 2 s soccer clip 2 m from
+        the body at its end)."""
+        B, T, J, _ = filled.shape
+        t = np.arange(T)[None, :, None]
+        first = mask.argmax(axis=1)[:, None, :]  # (B, 1, J)
+        last = (T - 1 - mask[:, ::-1].argmax(axis=1))[:, None, :]
+        outside = ((t < first) | (t > last)) & mask.any(axis=1)[:, None, :]
+        outside[..., self.root] = False
+        if not outside.any():
+            return
+        edge = np.where(t < first, first, last)  # (B, T, J): the given frame whose offset is held
+        root = filled[:, :, self.root]  # (B, T, 3)
+        at_edge = np.take_along_axis(filled, edge[..., None], axis=1) - np.take_along_axis(
+            root[:, :, None, :].repeat(J, axis=2), edge[..., None], axis=1)
+        filled[outside] = (root[:, :, None, :] + at_edge)[outside]
+
+    def _place_never_given(self, base: np.ndarray, positions: np.ndarray, mask: np.ndarray, never: np.ndarray) -> None:
+        """In place on the (B, T, J, 3) normalised base: each never-given joint at its mean offset from its parent,
+        turned frame by frame with the heading of the given hips or shoulders (held from the nearest frame that
+        has one), so that a missing limb follows a body that turns during the window. With ``parents`` the offsets
+        chain down from the nearest known ancestor, so a missing arm hangs from the given shoulder of a body that
+        bends; without them (older checkpoints) every offset is taken from the root. ``positions`` are canonical."""
         mean, scale = self.normalizer.mean, self.normalizer.scale
-        across, known = across_vectors(positions, mask, self.facing)
-        frames = np.arange(mask.shape[1])
-        for b in np.flatnonzero(never.any(axis=1)):
-            joints = [j for j in np.flatnonzero(never[b]) if j != self.root]
-            if not joints or not known[b].any():
+        B, T, J, _ = base.shape
+        phi = np.zeros((B, T), np.float32)  # 0 at the canonical heading
+        if self.facing:
+            across, known = across_vectors(positions, mask, self._turn_pairs())
+            frames = np.arange(T)
+            for b in np.flatnonzero(never.any(axis=1) & known.any(axis=1)):
+                seen = np.flatnonzero(known[b])
+                nearest = seen[np.abs(frames[:, None] - seen[None]).argmin(axis=1)]
+                phi[b] = np.arctan2(across[b, nearest, 2], across[b, nearest, 0])
+        c, s_ = np.cos(phi)[..., None], np.sin(phi)[..., None]  # (B, T, 1)
+        feats = base * scale + mean  # root-relative offsets (the root's own channel holds the trajectory)
+        parents = self.parents or tuple(-1 if j == self.root else self.root for j in range(J))
+        for j in _topological(parents):
+            p = parents[j]
+            sel = never[:, j]
+            if j == self.root or p < 0 or not sel.any():
                 continue
-            seen = np.flatnonzero(known[b])
-            nearest = seen[np.abs(frames[:, None] - seen[None]).argmin(axis=1)]
-            phi = np.arctan2(across[b, nearest, 2], across[b, nearest, 0])  # (T,), 0 at the canonical heading
-            c, s_ = np.cos(phi)[:, None], np.sin(phi)[:, None]
-            x, z = mean[joints, 0][None], mean[joints, 2][None]
-            turned = np.repeat(mean[joints][None], len(frames), axis=0)
-            turned[..., 0], turned[..., 2] = c * x - s_ * z, s_ * x + c * z
-            base[b][:, joints] = np.clip((turned - mean[joints]) / scale[joints], -1.5, 1.5)
+            offset = mean[j] - (mean[p] if p != self.root else 0.0)
+            turned = np.stack([c * offset[0] - s_ * offset[2], np.broadcast_to(offset[1], c.shape),
+                               s_ * offset[0] + c * offset[2]], axis=-1)[:, :, 0]  # (B, T, 3)
+            start = feats[:, :, p] if p != self.root else 0.0
+            feats[sel, :, j] = (start + turned)[sel]
+        placed = np.clip((feats - mean) / scale, -1.5, 1.5)
+        base[never[:, None, :].repeat(T, axis=1)] = placed[never[:, None, :].repeat(T, axis=1)]
+
+    def _turn_pairs(self) -> list[tuple[int, int]]:
+        """The facing pairs, and with ``parents`` each pair's halves too: (left, c) and (c, right), c the two
+        joints' nearest common ancestor. The heading that turns a missing limb is then also read where one
+        joint of every pair is missing (a missing left arm and right leg: the left hip and the pelvis)."""
+        pairs = list(self.facing)
+        if not self.parents:
+            return pairs
+        def chain(j: int) -> list[int]:
+            out = [j]
+            while self.parents[out[-1]] >= 0:
+                out.append(self.parents[out[-1]])
+            return out
+        for left, right in self.facing:
+            up = chain(right)
+            common = next(j for j in chain(left) if j in up)
+            pairs += [(left, common), (common, right)]
+        return pairs
 
     def decode(self, series: np.ndarray, positions: np.ndarray, mask: np.ndarray) -> np.ndarray:
         """(B, K, T) series -> (B, T, J, 3) positions, the anchor's ground point taken from the given positions,
@@ -440,9 +497,21 @@ class Representation:
 
     def to_dict(self) -> dict:
         return {"normalizer": self.normalizer.to_dict(), "trajectory_joint": self.root,
-                "facing": [list(p) for p in self.facing]}
+                "facing": [list(p) for p in self.facing], "parents": list(self.parents)}
 
     @classmethod
     def from_dict(cls, d: dict) -> "Representation":
         return cls(Normalizer.from_dict(d["normalizer"]), int(d["trajectory_joint"]),
-                   tuple(tuple(int(j) for j in p) for p in d.get("facing", ())))
+                   tuple(tuple(int(j) for j in p) for p in d.get("facing", ())),
+                   tuple(int(p) for p in d.get("parents", ())))
+
+
+def _topological(parents: Sequence[int]) -> list[int]:
+    """Joint indices with every parent before its children."""
+    depth = [0] * len(parents)
+    for j in range(len(parents)):
+        p, d = parents[j], 0
+        while p >= 0:
+            p, d = parents[p], d + 1
+        depth[j] = d
+    return sorted(range(len(parents)), key=depth.__getitem__)

@@ -241,6 +241,7 @@ def _model_info(synth) -> str:
             ("frame rate / window", f"{synth.fps:g} fps, {synth.window} frames ({synth.window / synth.fps:.2f} s); "
                                     "longer clips are synthesised window by window"),
             ("training step", f"{rec.get('step')} (code {rec.get('code_revision', 'unknown')})"),
+            ("trained with", rec.get("training_command", "(not recorded)")),
             ("actions", ", ".join(synth.actions) or "(none)")]
     if synth.styles:
         rows.append(("styles", ", ".join(synth.styles)))

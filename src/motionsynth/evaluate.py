@@ -21,10 +21,11 @@ units of the baselines beside it.
 
 from __future__ import annotations
 
+
 import functools
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
@@ -254,8 +255,11 @@ def synthesize_batch(synth, positions: np.ndarray, mask: np.ndarray, samples: in
     mask = np.broadcast_to(np.asarray(mask, bool), (B, T, J))
     pos = np.zeros((B, W, J, 3), np.float32)
     msk = np.zeros((B, W, J), bool)
-    pos[:, :T] = np.where(mask[..., None], positions, 0.0)
-    msk[:, :T] = mask
+    # Where `complete` pads a request (its first frame not wholly given), the request starts that far in.
+    lead = np.array([synth._plan(m)[0] for m in mask])
+    for b in range(B):
+        pos[b, lead[b]:lead[b] + T] = np.where(mask[b, ..., None], positions[b], 0.0)
+        msk[b, lead[b]:lead[b] + T] = mask[b]
     series, base, model_mask = synth.representation.encode(pos, msk)
     rep = lambda a: np.repeat(a, K, axis=0)  # window-major: row b*K + k is sample k of window b
     gen = torch.Generator(device="cpu").manual_seed(int(seed))
@@ -265,10 +269,28 @@ def synthesize_batch(synth, positions: np.ndarray, mask: np.ndarray, samples: in
         v = np.full(B, -1 if x is None else x, np.int64) if np.ndim(x) == 0 else np.asarray(x, np.int64)
         return torch.from_numpy(np.repeat(v, K)).to(synth.device)
 
+    act, sty = labels(action), labels(style)
+    args = [torch.from_numpy(rep(series)), torch.from_numpy(rep(model_mask)), act, sty, noise, temperature,
+            torch.from_numpy(rep(base))]
+    # Windows with nothing given draw z from the latent bank, as `complete` does (the same draw: the bank's
+    # indices come from the generator's state after the noise).
+    banked = ~msk.any(axis=(1, 2)) if synth.latents is not None else np.zeros(B, bool)
+    after_noise = gen.get_state()
     with torch.no_grad():
-        out = synth._sample(torch.from_numpy(rep(series)), torch.from_numpy(rep(model_mask)), labels(action),
-                            labels(style), noise, temperature, torch.from_numpy(rep(base)))
-    decoded = synth.representation.decode(out, rep(pos), rep(msk))[:, :T].reshape(B, K, T, J, 3)
+        out = np.empty((B * K,) + tuple(series.shape[1:]), np.float32)
+        for use_bank in (False, True):
+            rows = np.flatnonzero(np.repeat(banked == use_bank, K))
+            if not len(rows):
+                continue
+            prior = None
+            if use_bank:
+                draws = [synth.latents.draw(K, int(act[b * K]), int(sty[b * K]),
+                                            generator=torch.Generator().set_state(after_noise))
+                         for b in np.flatnonzero(banked)]
+                prior = tuple(torch.cat(parts).to(synth.device) for parts in zip(*draws))
+            out[rows] = synth._sample(*[a[rows] if torch.is_tensor(a) else a for a in args], prior)
+    full = synth.representation.decode(out, rep(pos), rep(msk)).reshape(B, K, W, J, 3)
+    decoded = np.stack([full[b, :, lead[b]:lead[b] + T] for b in range(B)])
     return np.where(mask[:, None, ..., None], positions[:, None], decoded).astype(np.float32)
 
 
@@ -1160,23 +1182,31 @@ def action_generation(checkpoint=None, data_root=None, max_windows: int | None =
     J = synth.skeleton.num_joints
     empty = np.zeros((1, W, J, 3), np.float32)
     curves = {"temperature": [], "diversity": [], "accuracy": [], "FID_test": []}
+    # What `generate` does (z from the latent bank where the checkpoint has one), and, for comparison, z from the
+    # conditional prior of an empty window.
+    sources = [("", synth)]
+    if synth.latents is not None:
+        sources.append((", conditional prior", replace(synth, latents=None)))
     for temp in temperatures:
-        gen, ga, gs = [], [], []
-        for p, (a, s) in enumerate(_progress(pairs, f"generate T={temp:g}", progress)):
-            a_idx = synth.actions.index(rec.actions[a])
-            s_idx = synth.styles.index(rec.styles[s]) if rec.styles else -1
-            out = synthesize_batch(synth, empty, np.zeros((W, J), bool), samples=samples, seed=seed * 100_003 + p,
-                                   action=a_idx, style=s_idx, temperature=temp)
-            gen.append(out[0])
-            ga += [a] * samples
-            gs += [s] * samples
-        gen_x, ga, gs = np.concatenate(gen), np.array(ga), np.array(gs)
-        f, la, ls = rec.features(gen_x)
-        name = f"model (temperature {temp:g})"
-        methods[name] = {**_actor_scores(f, la, ls, ga, gs if rec.styles else ga, train_f, test_f, seed),
-                         "per_action": _per_label(la, ga, rec.actions), "per_style": _per_label(ls, gs, rec.styles)}
-        for k in ("diversity", "accuracy", "FID_test"):
-            curves[k].append(methods[name][k])
+        for label, source in sources:
+            gen, ga, gs = [], [], []
+            for p, (a, s) in enumerate(_progress(pairs, f"generate T={temp:g}{label}", progress)):
+                a_idx = source.actions.index(rec.actions[a])
+                s_idx = source.styles.index(rec.styles[s]) if rec.styles else -1
+                out = synthesize_batch(source, empty, np.zeros((W, J), bool), samples=samples,
+                                       seed=seed * 100_003 + p, action=a_idx, style=s_idx, temperature=temp)
+                gen.append(out[0])
+                ga += [a] * samples
+                gs += [s] * samples
+            gen_x, ga, gs = np.concatenate(gen), np.array(ga), np.array(gs)
+            f, la, ls = rec.features(gen_x)
+            name = f"model{label} (temperature {temp:g})"
+            methods[name] = {**_actor_scores(f, la, ls, ga, gs if rec.styles else ga, train_f, test_f, seed),
+                             "per_action": _per_label(la, ga, rec.actions),
+                             "per_style": _per_label(ls, gs, rec.styles)}
+            if not label:
+                for k in ("diversity", "accuracy", "FID_test"):
+                    curves[k].append(methods[name][k])
         curves["temperature"].append(temp)
     curves["real"] = {k: methods["real test windows (ceiling)"][k] for k in ("diversity", "accuracy")}
     keys = ["FID_train", "FID_test", "accuracy", "style_accuracy", "diversity", "multimodality"]

@@ -82,6 +82,42 @@ def appearance_loss(outputs: list[torch.Tensor], target: torch.Tensor, weight: t
     return total
 
 
+def velocity_loss(outputs: list[torch.Tensor], target: torch.Tensor, weight: torch.Tensor | None = None) -> torch.Tensor:
+    """Multi-scale L1 on frame-to-frame differences: sum over scales of the mean |diff(output) - diff(target)|,
+    the target down-sampled to each scale first. With ``weight`` (B, K, T) only differences between two weighted
+    frames count (the given entries of the generative path)."""
+    total = target.new_zeros(())
+    for out in outputs:
+        t = downsample(target, out.shape[-1])
+        err = ((out[..., 1:] - out[..., :-1]) - (t[..., 1:] - t[..., :-1])).abs()
+        if weight is None:
+            total = total + err.mean()
+        else:
+            w = downsample(weight, out.shape[-1])
+            w = w[..., 1:] * w[..., :-1]
+            total = total + (err * w).sum() / w.sum().clamp(min=1.0)
+    return total
+
+
+def speed_loss(output: torch.Tensor, target: torch.Tensor, missing: torch.Tensor) -> torch.Tensor:
+    """Mean over (window, joint) of |mean speed of output - mean speed of target| over the frames where the
+    joint is missing (at both ends of the step); output and target (B, 3J, T) positions, missing (B, 3J, T) in
+    [0, 1].
+
+    The exact continuation of a motion is uncertain, its speed much less so (a walker keeps walking); an L1 on
+    the values alone lets samples lose a little speed in every window, which compounds into a standstill when
+    windows are chained (measured: 18 % per window on the CPU model)."""
+    B, K, T = output.shape
+    speed = lambda y: (y[..., 1:] - y[..., :-1]).view(B, K // 3, 3, T - 1).norm(dim=2)  # (B, J, T-1)
+    joint_missing = missing.view(B, K // 3, 3, T).amin(dim=2)
+    w = joint_missing[..., 1:] * joint_missing[..., :-1]
+    count = w.sum(dim=-1)
+    mean_speed = lambda y: (speed(y) * w).sum(dim=-1) / count.clamp(min=1.0)
+    err = (mean_speed(output) - mean_speed(target)).abs()
+    has = (count > 0).float()
+    return (err * has).sum() / has.sum().clamp(min=1.0)
+
+
 def lsgan_generator_loss(fake_scores: torch.Tensor) -> torch.Tensor:
     """Least-squares GAN, generator side: mean (D(fake) - 1)^2."""
     return ((fake_scores - 1.0) ** 2).mean()

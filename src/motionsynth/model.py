@@ -302,18 +302,27 @@ class CVAE(nn.Module):
         return out
 
     @torch.no_grad()
+    def posterior(self, series: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(mu, logvar), each (B, Z, T/8), of q(z | missing part) for (B, K, T) series and (B, T, J) mask."""
+        m = self.channel_mask(mask)
+        feats = self.encoder.features(series * (1 - m), 1 - mask.float().transpose(1, 2))
+        return self.encoder.gaussian(self.encoder.posterior_head, feats[-1])
+
+    @torch.no_grad()
     def sample(self, series: torch.Tensor, mask: torch.Tensor, action: torch.Tensor | None = None,
                style: torch.Tensor | None = None, generator: torch.Generator | None = None,
                temperature: float = 1.0, base: torch.Tensor | None = None,
-               noise: torch.Tensor | None = None) -> torch.Tensor:
+               noise: torch.Tensor | None = None,
+               prior: tuple[torch.Tensor, torch.Tensor] | None = None) -> torch.Tensor:
         """Prior-path synthesis: (B, K, T) given series and (B, T, J) mask -> (B, K, T), given entries copied back.
-        ``noise`` (B, Z, T/8) replaces the draw from ``generator`` when the caller fixes it."""
+        ``noise`` (B, Z, T/8) replaces the draw from ``generator`` when the caller fixes it; ``prior`` (mu, logvar)
+        replaces the conditional prior's Gaussian (generation from a `LatentBank`)."""
         B, _, T = series.shape
         m = self.channel_mask(mask)
         base = base if self.cfg.residual else None
         visible_in = series * m + (base * (1 - m) if base is not None else 0.0)
         feats = self.encoder.features(visible_in, mask.float().transpose(1, 2))
-        mu, logvar = self.encoder.gaussian(self.encoder.prior_head, feats[-1])
+        mu, logvar = self.encoder.gaussian(self.encoder.prior_head, feats[-1]) if prior is None else prior
         eps = (noise.to(mu.device, mu.dtype) if noise is not None
                else torch.randn(mu.shape, generator=generator, device=mu.device, dtype=mu.dtype))
         z = mu + temperature * eps * torch.exp(0.5 * logvar)
@@ -371,3 +380,61 @@ class ActionClassifier(nn.Module):
     def embed(self, series: torch.Tensor) -> torch.Tensor:
         """(B, 2w) pooled features (used for FID-style metrics)."""
         return act(self.blocks(series)).mean(dim=2)
+
+
+class LatentBank:
+    """Posterior codes q(z | window) of training windows with nothing given, with their labels: a sample of the
+    aggregate posterior, which generation from nothing draws z from instead of the conditional prior.
+
+    Why: with nothing given the conditional prior is one Gaussian that must cover the codes of every window and
+    action, so most of its mass lies between them, where the decoder returns a slow, average pose (measured on
+    the shipped CPU model: 7.9 mm/frame mean joint speed against 16.9 in the data; 14.4 from these codes). A
+    mixture of the training windows' own posteriors is the prior the decoder was trained against (VampPrior,
+    Tomczak and Welling 2018, uses the same mixture with learnt pseudo-inputs).
+
+    Tensors: ``mu``, ``logvar`` (N, Z, T/8); ``action``, ``style`` (N,) label indices, -1 = none.
+    """
+
+    def __init__(self, mu: torch.Tensor, logvar: torch.Tensor, action: torch.Tensor, style: torch.Tensor):
+        if not (mu.shape == logvar.shape and mu.dim() == 3 and action.shape == style.shape == mu.shape[:1]):
+            raise ValueError(f"LatentBank: mu {tuple(mu.shape)}, logvar {tuple(logvar.shape)}, action "
+                             f"{tuple(action.shape)}, style {tuple(style.shape)} do not fit together")
+        self.mu, self.logvar, self.action, self.style = mu, logvar, action.long(), style.long()
+
+    def __len__(self) -> int:
+        return self.mu.shape[0]
+
+    def candidates(self, action: int = -1, style: int = -1) -> torch.Tensor:
+        """Indices of the codes with the requested labels (-1 = any); where none has both, those with the
+        action, then every code."""
+        def having(a: int, s: int) -> torch.Tensor:
+            keep = torch.ones(len(self), dtype=torch.bool)
+            if a >= 0:
+                keep &= self.action == a
+            if s >= 0:
+                keep &= self.style == s
+            return torch.nonzero(keep).flatten()
+
+        for a, s in ((action, style), (action, -1)):
+            idx = having(a, s)
+            if len(idx):
+                return idx
+        return torch.arange(len(self))
+
+    def draw(self, count: int, action: int = -1, style: int = -1,
+             generator: torch.Generator | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+        """(mu, logvar), each (count, Z, T/8): the Gaussians of ``count`` codes drawn uniformly, with
+        replacement, among `candidates`."""
+        idx = self.candidates(action, style)
+        pick = idx[torch.randint(len(idx), (count,), generator=generator)]
+        return self.mu[pick], self.logvar[pick]
+
+    def to_tensors(self, prefix: str = "latents") -> dict[str, torch.Tensor]:
+        return {f"{prefix}.{k}": getattr(self, k) for k in ("mu", "logvar", "action", "style")}
+
+    @classmethod
+    def from_tensors(cls, tensors: dict[str, torch.Tensor], prefix: str = "latents") -> "LatentBank | None":
+        """The bank stored under ``prefix`` in a checkpoint's tensors, or None when it has none."""
+        if f"{prefix}.mu" not in tensors:
+            return None
+        return cls(*(tensors[f"{prefix}.{k}"] for k in ("mu", "logvar", "action", "style")))

@@ -28,7 +28,7 @@ from motionsynth.config import Config
 from motionsynth.datasets import Representation
 from motionsynth.errors import CheckpointError, SynthesisError
 from motionsynth.masks import MaskSpec, parse_mask, validate_mask
-from motionsynth.model import CVAE
+from motionsynth.model import CVAE, LatentBank
 from motionsynth.motion import Motion
 from motionsynth.skeleton import Skeleton
 
@@ -59,8 +59,14 @@ class Synthesizer:
     # Frames at each end of a window that are not kept where another window can redo them: a window's first
     # and last few frames are its least certain (a convolutional decoder sees only one side there; measured on
     # the CPU model, generated frames near the ends jitter 5-10x more than mid-window ones), and the next
-    # window must not be conditioned on them. None = window // 8.
+    # window must not be conditioned on them. The next window cross-fades from the old draft of these frames to
+    # its own, so a longer margin also spreads the hand-over: at window // 4 (16 frames) rather than // 8 the
+    # median seam jump of 60 s of generated walking fell from 3.5x to 2.4x the clip's median frame-to-frame
+    # change (a CPU model trained with the speed loss; the test's limit is 3x). None = window // 4.
     margin: int | None = None
+    # Posterior codes of training windows (see `LatentBank`): a window with nothing known (the first window of a
+    # generation) draws z from them, not from the conditional prior. None (older checkpoints) = the prior.
+    latents: LatentBank | None = None
 
     # ------------------------------------------------------------------ facts
     @property
@@ -238,26 +244,29 @@ class Synthesizer:
     @property
     def _margin(self) -> int:
         W = self.window
-        margin = self.window // 8 if self.margin is None else int(self.margin)
+        margin = self.window // 4 if self.margin is None else int(self.margin)
         return max(0, min(margin, (W - self.context) // 2 - 1))
 
     def _plan(self, mask: np.ndarray) -> tuple[int, int, list[int]]:
         """How a (T, J) request is cut into windows: frames padded before and after it, and the window starts
         in the padded clip.
 
-        Where the first (last) frame is not wholly given, ``margin`` missing frames are added before (after)
-        the clip, so that the clip's own ends come from the middle of a window; they are cut off again. Windows
+        Where the first (last) frame is not wholly given, ``window // 8`` missing frames are added before
+        (after) the clip, so that the clip's own ends come from inside a window; they are cut off again. A
+        request that fits in one window stays in one, padded only as far as the window has room. Windows
         overlap by ``context + margin`` frames: window i + 1 is conditioned on ``context`` frames of window i
         that lie at least ``margin`` frames before its end, and re-synthesises the ``margin`` frames after them,
         cross-fading from window i's draft of those frames to its own.
         """
         W, C, M = self.window, self.context, self._margin
         T = mask.shape[0]
-        lead = M if not mask[0].all() else 0
-        trail = M if not mask[-1].all() else 0
-        total = max(T + lead + trail, W)
-        if total <= W:
-            return lead, total - T - lead, [0]
+        edge = min(W // 8, M)
+        lead = edge if not mask[0].all() else 0
+        trail = edge if not mask[-1].all() else 0
+        if T <= W:
+            lead = min(lead, W - T)
+            return lead, W - T - lead, [0]
+        total = T + lead + trail
         starts, s = [0], 0
         while s + W < total:
             s = min(s + W - C - M, total - W)
@@ -303,8 +312,17 @@ class Synthesizer:
             series, base, model_mask = self.representation.encode(win_pos, win_mask)
             eps_shape = (K, self.model.cfg.latent_channels, W // 8)
             noise = torch.randn(eps_shape, generator=gen)
+            # A window with nothing known (the first of a generation) draws z from the posterior codes of real
+            # windows with the requested labels: the conditional prior of an empty window is one wide Gaussian
+            # whose samples decode to a slow, average pose (see `LatentBank`). Later windows are conditioned on
+            # the frames before them and use the conditional prior: drawn from the bank too, their motion did
+            # not follow on from those frames (median hand-over jump 3.4x the clip's median elsewhere, against
+            # 1.7x, on 60 s of generated walking at step 6,000 of the shipped CMU run).
+            prior = None
+            if self.latents is not None and not win_mask.any():
+                prior = tuple(t.to(self.device) for t in self.latents.draw(K, action, style, generator=gen))
             result = self._sample(torch.from_numpy(series), torch.from_numpy(model_mask), act, sty, noise,
-                                  temperature, torch.from_numpy(base))
+                                  temperature, torch.from_numpy(base), prior)
             synth = self.representation.decode(result, win_pos, win_mask)
             # The previous window's last `margin` frames (drafted, not kept) cross-fade into this window's
             # version of them, so that the hand-over spreads over `margin` frames instead of one.
@@ -324,11 +342,11 @@ class Synthesizer:
         out = out[:, lead:lead + T]
         return np.where(mask[None, ..., None], positions[None], out).astype(np.float32)
 
-    def _sample(self, series, mask, action, style, noise, temperature, base) -> np.ndarray:
+    def _sample(self, series, mask, action, style, noise, temperature, base, prior=None) -> np.ndarray:
         """One window for K samples: the prior path with explicit noise; (K, C, W) numpy."""
         dev = self.device
         out = self.model.sample(series.to(dev), mask.to(dev), action, style, temperature=temperature,
-                                base=base.to(dev), noise=noise)
+                                base=base.to(dev), noise=noise, prior=prior)
         return out.cpu().numpy()
 
 
@@ -350,7 +368,12 @@ def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu
     except (KeyError, TypeError, ValueError) as e:
         raise CheckpointError(f"{folder / ckpt.RECORD_FILE} lacks or garbles {e}") from None
     model = CVAE(cfg.model)
-    ckpt.load_state(model, ckpt.load_tensors(folder), "model", str(folder))
+    tensors = ckpt.load_tensors(folder)
+    ckpt.load_state(model, tensors, "model", str(folder))
     model.to(device).eval()
+    try:
+        latents = LatentBank.from_tensors(tensors)
+    except ValueError as e:
+        raise CheckpointError(f"{folder / ckpt.MODEL_FILE}: {e}") from None
     return Synthesizer(model, representation, skeleton, float(record["fps"]), record.get("labels", {}), record,
-                       torch.device(device))
+                       torch.device(device), latents=latents)

@@ -28,7 +28,7 @@ from motionsynth.config import Config
 from motionsynth.datasets import (DATASET_FPS, Representation, WindowDataset, collect_labels,
                                   dataset_name, load_clips)
 from motionsynth.masks import MaskSampler
-from motionsynth.model import CVAE, ActionClassifier, Discriminator
+from motionsynth.model import CVAE, ActionClassifier, Discriminator, LatentBank
 
 # Validation tasks: (name, mask spec, frames scored (None = every missing entry), baseline).
 # Frame counts are for the model's window; "predict" scores the 25 frames after 10 given ones.
@@ -39,6 +39,10 @@ VALIDATION_TASKS = (
     ("left_arm missing", "joints:left_arm", None, "linear_interpolation"),
     ("random 50%", "random:0.5:seed=0", None, "linear_interpolation"),
 )
+
+# The latent bank every checkpoint carries (`Trainer.latent_bank`): codes per (action, style) pair, the pool of
+# training windows they are found in, and that pool's random seed.
+LATENT_BANK = {"per_label": 32, "pool": 2048, "seed": 0}
 
 
 # ------------------------------------------------------------------------------------------------ data
@@ -59,7 +63,8 @@ def prepare_data(cfg: Config, data_root: str | Path | None = None, verbose: bool
     train = WindowDataset(train_clips, cfg.fps, cfg.model.window, labels)
     test = WindowDataset(test_clips, cfg.fps, cfg.model.window, labels, root=train.root)
     windows, _ = train.sample(4096, np.random.default_rng(12345), rotate=cfg.train.rotate)
-    representation = Representation.fit(windows, train.skeleton, train.root, cfg.train.canonical_heading)
+    representation = Representation.fit(windows, train.skeleton, train.root, cfg.train.canonical_heading,
+                                        cfg.train.attached_limbs)
     if verbose:
         print(f"data {cfg.data}: {len(train)} train clips ({train.num_windows} windows), {len(test)} test clips "
               f"({test.num_windows} windows) at {cfg.fps:g} fps, window {cfg.model.window}; labels "
@@ -125,6 +130,7 @@ class Trainer:
         self.noise = torch.Generator().manual_seed(tc.seed + 1)  # latent noise, global over ranks
         self.masks = MaskSampler(rng=self.rng)
         self.history: list[dict[str, float]] = []
+        self.lineage: dict[str, Any] | None = None  # the run this one was initialised from (`train`'s init_from)
         if self.ddp.world > 1:
             ids = [self.ddp.local_rank] if self.device.type == "cuda" else None
             self.model_ddp = DDP(self.model, device_ids=ids)
@@ -213,6 +219,16 @@ class Trainer:
                 fake = m * x + (1 - m) * out["rec"][-1]
             total = tc.w_appearance * (logs["app_rec"] + logs.get("app_gen", 0.0)) + tc.w_kl * (
                 logs["kl_rec"] + logs["kl_gen"])
+            if tc.w_velocity:
+                logs["vel_rec"] = L.velocity_loss(self.appearance_space(out["rec"]), target)
+                total = total + tc.w_velocity * logs["vel_rec"]
+                if tc.two_branch:
+                    logs["vel_gen"] = L.velocity_loss(self.appearance_space(out["gen"]), target, weight=m)
+                    total = total + tc.w_velocity * logs["vel_gen"]
+            if tc.w_speed:  # on the path that synthesises at inference (one branch: the posterior's)
+                synthesised = out["gen"][-1] if tc.two_branch else out["rec"][-1]
+                logs["speed_gen"] = L.speed_loss(self.appearance_space([synthesised])[0], target, 1 - m)
+                total = total + tc.w_speed * logs["speed_gen"]
             if self.adversarial:
                 act, sty = batch["action"], batch["style"]
                 logs["adv"] = L.lsgan_generator_loss(self.disc(fake, act, sty))
@@ -224,6 +240,7 @@ class Trainer:
                     logs["cls_g"] = L.classifier_loss(self.classifier(fake), batch["action"],
                                                       count=None if known is None else known[0])
                     total = total + tc.w_classifier * logs["cls_g"]
+        self._set_learning_rate()
         self.opt_g.zero_grad(set_to_none=True)
         total.backward()
         torch.nn.utils.clip_grad_norm_(self.model.parameters(), tc.grad_clip)
@@ -252,6 +269,18 @@ class Trainer:
             dist.all_reduce(values)
             values /= self.ddp.world
         return {k: float(v) for k, v in zip(logs, values)}
+
+    def _set_learning_rate(self) -> None:
+        """Constant ``lr``, then over the last ``lr_decay_steps`` steps a linear fall to a tenth of it."""
+        tc = self.cfg.train
+        lr = tc.lr
+        if tc.lr_decay_steps > 0:
+            into = self.step + 1 - (tc.steps - tc.lr_decay_steps)
+            lr = tc.lr * (1.0 - 0.9 * min(max(into / tc.lr_decay_steps, 0.0), 1.0))
+        for opt in (self.opt_g, self.opt_d):
+            if opt is not None:
+                for group in opt.param_groups:
+                    group["lr"] = lr
 
     # -------------------------------------------------------------------------------- validation
     @torch.no_grad()
@@ -305,7 +334,42 @@ class Trainer:
             "step": self.step,
             "code_revision": ckpt.code_revision(),
             "data": self.cfg.data,
+            **({"initialised_from": self.lineage} if self.lineage else {}),
         }
+
+    @torch.no_grad()
+    def latent_bank(self, per_label: int = LATENT_BANK["per_label"], pool: int = LATENT_BANK["pool"],
+                    seed: int = LATENT_BANK["seed"]) -> LatentBank:
+        """The posterior codes of up to ``per_label`` training windows for every (action, style) pair found among
+        ``pool`` windows drawn with their own random stream (the training stream is left alone), each encoded
+        with nothing given, as in the ``empty`` task (see `LatentBank`)."""
+        was_training = self.model.training
+        self.model.eval()
+        rng = np.random.default_rng(seed)
+        positions, labels = self.data.train.sample(pool, rng, rotate=self.cfg.train.rotate)
+        action = labels.get("action", np.full(pool, -1))
+        style = labels.get("style", np.full(pool, -1))
+        keep: list[int] = []
+        for pair in sorted(set(zip(action.tolist(), style.tolist()))):
+            keep += np.flatnonzero((action == pair[0]) & (style == pair[1]))[:per_label].tolist()
+        keep_idx = np.array(sorted(keep))
+        mus, logvars = [], []
+        for i in range(0, len(keep_idx), 256):
+            sel = keep_idx[i : i + 256]
+            empty = np.zeros(positions[sel].shape[:3], bool)
+            series, _, model_mask = self.encode(positions[sel], empty, keep_missing=True)
+            mu, logvar = self.model.posterior(series, model_mask)
+            mus.append(mu.cpu())
+            logvars.append(logvar.cpu())
+        self.model.train(was_training)
+        return LatentBank(torch.cat(mus), torch.cat(logvars), torch.from_numpy(action[keep_idx]),
+                          torch.from_numpy(style[keep_idx]))
+
+    @staticmethod
+    def latent_bank_record(bank: LatentBank) -> dict[str, Any]:
+        """What a checkpoint's record says of its bank."""
+        pairs = {(int(a), int(s)) for a, s in zip(bank.action.tolist(), bank.style.tolist())}
+        return {"codes": len(bank), "label_pairs": len(pairs), **LATENT_BANK}
 
     def train_tensors(self) -> dict[str, torch.Tensor]:
         t: dict[str, torch.Tensor] = {}
@@ -330,8 +394,11 @@ class Trainer:
         if extra:
             record.update(extra)
         name = f"step-{self.step:07d}"
-        ckpt.save_checkpoint(run_dir / name, {f"model.{k}": v for k, v in self.model.state_dict().items()},
-                             record, self.train_tensors())
+        model_tensors = {f"model.{k}": v for k, v in self.model.state_dict().items()}
+        bank = self.latent_bank()
+        model_tensors.update(bank.to_tensors())
+        record["latent_bank"] = self.latent_bank_record(bank)
+        ckpt.save_checkpoint(run_dir / name, model_tensors, record, self.train_tensors())
         ckpt.write_latest(run_dir, name)
         ckpt.prune(run_dir, self.cfg.train.keep_checkpoints)
         return run_dir / name
@@ -366,12 +433,17 @@ class Trainer:
         self.noise.set_state(train_t["rng.noise"])
         self.rng.bit_generator.state = record["rng_numpy"]
         self.step = int(record["step"])
+        self.lineage = record.get("initialised_from")
 
 
 # ------------------------------------------------------------------------------------------------ the loop
 def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None, resume: bool = False,
-          device: str | None = None, progress: bool = True) -> Trainer:
-    """Train until ``cfg.train.steps``; checkpoint every ``checkpoint_every`` steps and at the end."""
+          device: str | None = None, progress: bool = True, init_from: str | Path | None = None) -> Trainer:
+    """Train until ``cfg.train.steps``; checkpoint every ``checkpoint_every`` steps and at the end.
+
+    ``init_from`` (a training checkpoint) starts a new run from its networks, optimiser moments, random streams
+    and step count, under this ``cfg``: fine-tuning with changed losses or masks. The record keeps the chain
+    of earlier runs (``initialised_from``)."""
     from tqdm import tqdm
 
     ddp = init_distributed()
@@ -389,7 +461,16 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
         trainer.resume(run_dir)
         if ddp.main:
             print(f"resumed {run_dir} at step {trainer.step}")
-    elif resume and ddp.main:
+    elif init_from is not None:
+        init_from = ckpt.resolve(init_from)
+        trainer.resume(init_from)
+        earlier = ckpt.load_record(init_from)
+        trainer.lineage = {"checkpoint": str(init_from), "step": trainer.step, "config": earlier["config"],
+                           "code_revision": earlier.get("code_revision"),
+                           "initialised_from": earlier.get("initialised_from")}
+        if ddp.main:
+            print(f"initialised from {init_from} at step {trainer.step}")
+    if resume and not (run_dir / "latest").is_file() and ddp.main:
         print(f"nothing to resume in {run_dir}; starting afresh")
     writer = None
     if ddp.main:

@@ -25,10 +25,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-aam", action="store_true", help="ablation: plain instance norm instead of AAM")
     p.add_argument("--no-attention", action="store_true", help="ablation: no self-/cross-attention")
     p.add_argument("--no-adversarial", action="store_true", help="train without discriminators and classifier")
+    p.add_argument("--set", action="append", default=[], metavar="SECTION.FIELD=VALUE",
+                   help="override any field of the preset's config (repeatable), e.g. --set train.w_velocity=20 "
+                        "--set model.use_attention=false; see motionsynth/config.py for the fields")
     p.add_argument("--bf16", action="store_true", help="bf16 mixed precision (GPUs)")
     p.add_argument("--device", default=None, help="cpu, cuda, cuda:1 (default: cuda when available)")
     p.add_argument("--out", required=True, metavar="RUN_DIR", help="run folder: checkpoints, logs, TensorBoard")
     p.add_argument("--resume", action="store_true", help="continue the run in RUN_DIR from its latest checkpoint")
+    p.add_argument("--init-from", default=None, metavar="CHECKPOINT",
+                   help="fine-tune: start a new run in RUN_DIR from this training checkpoint's networks, optimiser "
+                        "and step, under this command's settings (--steps counts from step 0 of the first run)")
     p.set_defaults(handler=run)
 
     v = sub.add_parser("validate", help="the training validation (missing-entry MPJPE vs baselines) of a checkpoint")
@@ -55,7 +61,18 @@ def run(args: argparse.Namespace) -> int:
     cfg.model.use_aam = not args.no_aam
     cfg.model.use_attention = not args.no_attention
     cfg.train.bf16 = args.bf16
-    trainer = train(cfg, args.out, data_root=args.data_root, resume=args.resume, device=args.device)
+    from motionsynth.config import set_option
+
+    for assignment in args.set:
+        try:
+            set_option(cfg, assignment)
+        except ValueError as e:
+            raise SystemExit(f"motionsynth train: {e}") from None
+    if args.resume and args.init_from:
+        raise SystemExit("motionsynth train: --resume and --init-from exclude each other (--resume continues "
+                         "RUN_DIR, --init-from starts it from another run's checkpoint)")
+    trainer = train(cfg, args.out, data_root=args.data_root, resume=args.resume, device=args.device,
+                    init_from=args.init_from)
     print(f"finished at step {trainer.step}; checkpoint in {args.out}")
     return 0
 

@@ -1,0 +1,57 @@
+"""Add (or refresh) the latent bank of a checkpoint written before banks existed: the posterior codes of its
+training windows with nothing given (see `motionsynth.model.LatentBank`), stored in its model.safetensors.
+
+    python scripts/add_latent_bank.py CHECKPOINT [--data-root ../shared/data]
+
+Training writes the bank into every checkpoint itself; this is for older ones (the shipped models were given
+theirs this way). It reads the checkpoint's own training data, so the same command gives the same bank.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from safetensors.torch import save_file
+
+from motionsynth import checkpoint as ckpt
+from motionsynth.config import Config
+from motionsynth.datasets import Representation
+from motionsynth.train import Trainer, prepare_data
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("checkpoint")
+    p.add_argument("--data-root", default=None, help="folder holding the training data (default: MOTIONSYNTH_DATA)")
+    args = p.parse_args(argv)
+    folder = ckpt.resolve(args.checkpoint)
+    record = ckpt.load_record(folder)
+    cfg = Config.from_dict(record["config"])
+    data = prepare_data(cfg, args.data_root, verbose=False)
+    if data.representation.to_dict() != Representation.from_dict(record["representation"]).to_dict():
+        sys.exit(f"{folder}: the normalisation fitted on this data differs from the checkpoint's; is it the data "
+                 "the checkpoint was trained on?")
+    trainer = Trainer(cfg, data)
+    tensors = ckpt.load_tensors(folder)
+    ckpt.load_state(trainer.model, tensors, "model", str(folder))
+    bank = trainer.latent_bank()
+    tensors = {k: v for k, v in tensors.items() if not k.startswith("latents.")}
+    tensors.update(bank.to_tensors())
+    tmp = folder / (ckpt.MODEL_FILE + ".tmp")
+    save_file({k: v.contiguous() for k, v in tensors.items()}, tmp)
+    tmp.chmod((folder / ckpt.MODEL_FILE).stat().st_mode)
+    tmp.replace(folder / ckpt.MODEL_FILE)
+    record["latent_bank"] = {**trainer.latent_bank_record(bank), "added_by": "scripts/add_latent_bank.py",
+                             "code_revision": ckpt.code_revision()}
+    tmp = folder / (ckpt.RECORD_FILE + ".tmp")
+    tmp.write_text(json.dumps(record, indent=1))
+    tmp.replace(folder / ckpt.RECORD_FILE)
+    print(f"{folder}: latent bank of {len(bank)} codes written to {ckpt.MODEL_FILE}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,31 @@
+"""Config overrides (`motionsynth train --set`)."""
+
+import pytest
+
+from motionsynth.config import preset, set_option
+
+
+def test_set_option_parses_each_type():
+    cfg = preset("cpu")
+    set_option(cfg, "train.w_velocity=20")
+    set_option(cfg, "train.attached_limbs=true")
+    set_option(cfg, "model.use_attention=0")
+    set_option(cfg, "train.betas=(0.5, 0.99)")
+    set_option(cfg, "train.lr_decay_steps=3000")
+    assert cfg.train.w_velocity == 20.0 and isinstance(cfg.train.w_velocity, float)
+    assert cfg.train.attached_limbs is True and cfg.model.use_attention is False
+    assert cfg.train.betas == (0.5, 0.99)
+    assert cfg.train.lr_decay_steps == 3000 and isinstance(cfg.train.lr_decay_steps, int)
+
+
+@pytest.mark.parametrize("assignment, words", [
+    ("train.nope=1", "no field 'nope'; known: appearance_unit_m"),
+    ("data.x=1", "expected model.FIELD=VALUE"),
+    ("train.w_kl", "expected model.FIELD=VALUE"),
+    ("train.use=1", "no field 'use'"),
+    ("train.two_branch=maybe", "'maybe' is not a valid bool"),
+    ("train.steps=1.5", "'1.5' is not a valid int"),
+])
+def test_set_option_errors_name_the_problem(assignment, words):
+    with pytest.raises(ValueError, match=words.replace("(", r"\(")):
+        set_option(preset("cpu"), assignment)
