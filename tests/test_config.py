@@ -25,7 +25,10 @@ def test_set_option_parses_each_type():
     ("train.use=1", "no field 'use'"),
     ("train.two_branch=maybe", "'maybe' is not a valid bool"),
     ("train.steps=1.5", "'1.5' is not a valid int"),
+    ("model.window=60", "window must be divisible by 8"),  # the dataclass's own checks run
+    ("train.w_speed=3", "needs appearance_unit_m"),
 ])
 def test_set_option_errors_name_the_problem(assignment, words):
+    cfg = preset("paper") if "w_speed" in assignment else preset("cpu")  # the paper preset: L1 on features
     with pytest.raises(ValueError, match=words.replace("(", r"\(")):
-        set_option(preset("cpu"), assignment)
+        set_option(cfg, assignment)

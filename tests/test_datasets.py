@@ -164,6 +164,12 @@ def test_attached_limbs_change_only_never_given_joints(rep: Representation, wind
     for spec in ("predict:10", "inbetween:10:30", "random:0.5:seed=0", "full"):
         mask = np.stack([parse_mask(spec, 64, cmu.skeleton)] * len(windows))
         np.testing.assert_array_equal(attached.encode(windows, mask)[1], rep.encode(windows, mask)[1])
+    mask = np.stack([parse_mask("joints:left_arm", 64, cmu.skeleton)] * len(windows))
+    arm = [3 * j + c for j in cmu.skeleton.part("left_arm") for c in range(3)]
+    others = [k for k in range(3 * cmu.skeleton.num_joints) if k not in arm]
+    ours, theirs = attached.encode(windows, mask)[1], rep.encode(windows, mask)[1]
+    np.testing.assert_array_equal(ours[:, others], theirs[:, others])
+    assert np.abs(ours[:, arm] - theirs[:, arm]).max() > 0.05  # the never-given arm: from the shoulder now
     d = attached.to_dict()
     assert Representation.from_dict(d).parents == tuple(cmu.skeleton.parents)
     d.pop("parents")

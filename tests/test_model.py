@@ -302,19 +302,23 @@ def test_latent_bank_round_trips_through_tensors_and_refuses_bad_shapes():
 
 def test_sample_from_a_given_prior_uses_its_gaussian():
     """``prior`` replaces the conditional prior: at temperature 0 two different priors give different outputs,
-    and the same prior the output of its mean, whatever the given entries say about the prior."""
+    and the conditional prior's own Gaussian, passed in, gives the ordinary synthesis."""
     torch.manual_seed(0)
     model = CVAE(tiny()).eval()
     for conv in model.decoder.to_pose:  # a decoder that does something with z
         torch.nn.init.normal_(conv.weight, std=0.3)
     x = torch.rand(B, K, 32) * 2 - 1
     mask = torch.zeros(B, 32, J, dtype=torch.bool)
+    mask[:, :10] = True  # given frames, whose conditional prior would differ between x and x / 2
     zero = (torch.zeros(B, 8, 4), torch.zeros(B, 8, 4))
     one = (torch.ones(B, 8, 4), torch.zeros(B, 8, 4))
     a = model.sample(x, mask, temperature=0.0, prior=zero)
-    b = model.sample(x * 0.5, mask, temperature=0.0, prior=zero)
     c = model.sample(x, mask, temperature=0.0, prior=one)
-    torch.testing.assert_close(a, b)
-    assert (a - c).abs().max() > 1e-3
+    assert (a - c).abs().max() > 1e-3  # the given prior's mean is what is decoded
+    # And not the conditional prior: its mean, passed as the prior, gives the ordinary synthesis.
+    feats = model.encoder.features(x * model.channel_mask(mask), mask.float().transpose(1, 2))
+    own = model.encoder.gaussian(model.encoder.prior_head, feats[-1])
+    torch.testing.assert_close(model.sample(x, mask, temperature=0.0, prior=own), model.sample(x, mask, temperature=0.0))
+    assert (model.sample(x, mask, temperature=0.0, prior=zero) - model.sample(x, mask, temperature=0.0)).abs().max() > 1e-3
     mu, logvar = model.posterior(x, mask)
     assert mu.shape == logvar.shape == (B, 8, 4)

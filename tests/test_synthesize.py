@@ -70,6 +70,25 @@ def test_missing_checkpoint_is_refused(tmp_path):
         load(tmp_path / "empty")
 
 
+def test_a_latent_bank_that_does_not_fit_the_model_is_refused(tmp_path):
+    import shutil
+
+    from safetensors.torch import load_file, save_file
+
+    folder = tmp_path / "cmu"
+    shutil.copytree(SHIPPED["cmu"], folder)
+    tensors = load_file(folder / "model.safetensors")
+    tensors["latents.mu"] = tensors["latents.mu"][:, :, :4].contiguous()
+    tensors["latents.logvar"] = tensors["latents.logvar"][:, :, :4].contiguous()
+    save_file(tensors, folder / "model.safetensors")
+    with pytest.raises(CheckpointError, match=r"latent bank codes of shape \(32, 4\), but the model's z is \(32, 8\)"):
+        load(folder)
+    tensors["latents.action"] = tensors["latents.action"][:3].contiguous()
+    save_file(tensors, folder / "model.safetensors")
+    with pytest.raises(CheckpointError, match="do not fit together"):
+        load(folder)
+
+
 # ---------------------------------------------------------------------------------------------- every task
 TASKS = {
     "complete predict spec": lambda s, c: s.complete(c, "predict:30", action="walking", samples=3, seed=1),
@@ -114,7 +133,7 @@ def test_generate_lengths(synth):
 def test_generation_draws_its_first_window_from_the_latent_bank(synth, clip, monkeypatch):
     """The shipped model carries posterior codes for every action; a window with nothing known draws z from
     those of the requested action (only the first window of a generation: later ones are conditioned on the
-    frames before them), and a request with given frames never does."""
+    frames before them), and requests whose every window holds given frames never do."""
     bank = synth.latents
     assert bank is not None and set(bank.action.tolist()) == set(range(len(synth.actions)))
     calls = []

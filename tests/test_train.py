@@ -385,9 +385,15 @@ def test_cli_init_from_fine_tunes_under_new_settings(small_root: Path, uninterru
     assert lineage["checkpoint"] == str(source) and lineage["step"] == 6
     assert lineage["config"]["train"]["w_velocity"] == 0.0
     assert json.loads((out / "config.json").read_text())["train"]["w_velocity"] == 5.0
-    both = subprocess.run(cli_train(small_root, out, "--steps", "8", "--init-from", str(source), "--resume"),
-                          env=ENV, capture_output=True, text=True, timeout=600)
-    assert both.returncode != 0 and "--resume and --init-from exclude each other" in both.stderr
+    for extra, words in ((("--init-from", str(source), "--resume"), "--resume and --init-from exclude each other"),
+                         (("--resume", "--set", "train.w_speed=1"), "--set does not apply with --resume"),
+                         (("--init-from", str(source)), "is at step 6; --steps counts from the first run's step 0"),
+                         (("--init-from", str(source), "--set", "model.widths=(8,16)"), "networks do not fit")):
+        steps = "6" if "--set does not" not in words and "step 6" in words else "8"
+        refused = subprocess.run(cli_train(small_root, tmp_path / "refused", "--steps", steps, *extra), env=ENV,
+                                 capture_output=True, text=True, timeout=600)
+        assert refused.returncode != 0 and words in refused.stderr, refused.stderr
+        assert "Traceback" not in refused.stderr
 
 
 # ------------------------------------------------------------------------------------------------ DDP
@@ -409,8 +415,9 @@ def ddp_config() -> Config:
     """tiny_config with spectral norm in the generator too (the paper's networks) and Adam at 5e-4, betas
     (0.5, 0.999). Adam turns the float summation noise of gradients whose true value is ~0 into steps of +-lr;
     the cpu preset's zero-initialised output layers and its 1e-3 / beta1 0.9 leave enough of those that the
-    weights end up to 4.6e-4 apart after 4 steps, which says nothing about DDP's arithmetic."""
-    cfg = tiny_config(lr=5e-4, betas=(0.5, 0.999))
+    weights end up to 4.6e-4 apart after 4 steps, which says nothing about DDP's arithmetic. The velocity and
+    speed losses are on: their denominators depend on the masks, so each rank must divide by the global count."""
+    cfg = tiny_config(lr=5e-4, betas=(0.5, 0.999), w_velocity=3.0, w_speed=7.0)
     cfg.model.generator_spectral_norm = True
     return cfg
 

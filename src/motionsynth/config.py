@@ -73,11 +73,15 @@ class TrainConfig:
     val_windows: int = 256
     grad_clip: float = 10.0
     # The last lr_decay_steps steps of the run (up to ``steps``) lower the learning rates linearly to a tenth.
+    # The schedule follows ``steps``: a run resumed with a larger --steps goes back to the full rate until the
+    # new last stretch.
     lr_decay_steps: int = 0
     bf16: bool = False  # mixed precision on GPUs
 
     def __post_init__(self) -> None:
         self.betas = tuple(self.betas)
+        if self.w_speed and not self.appearance_unit_m:
+            raise ValueError("w_speed measures joint speeds on positions: it needs appearance_unit_m > 0")
 
 
 @dataclass
@@ -149,8 +153,11 @@ def set_option(cfg: Config, assignment: str) -> Config:
             value = tuple(type(current[0])(v) for v in text.strip("()").split(","))
         else:
             value = type(current)(text)
-    except ValueError:
+    except (ValueError, IndexError):
         raise ValueError(f"--set {assignment!r}: {text!r} is not a valid {type(current).__name__} "
                          f"(now {current!r})") from None
-    setattr(target, name, value)
+    try:  # through the dataclass, so that its own checks run
+        setattr(cfg, section, replace(target, **{name: value}))
+    except ValueError as e:
+        raise ValueError(f"--set {assignment!r}: {e}") from None
     return cfg

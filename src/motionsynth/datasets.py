@@ -397,9 +397,9 @@ class Representation:
         # Clipped to the range the tanh outputs can reach back from: a base far outside it is a bad guess anyway.
         base = np.clip(self.normalizer.normalize(to_features(filled, self.root, anchors)), -1.5, 1.5)
         # A joint with no known feature in the window (given at no frame where the root is given too: limb
-        # repair, generation, a missing root) starts from its mean offset to the root (0 after normalisation), a
-        # pose the decoder's bounded residual can move from. The shipped models are trained this way; its given
-        # positions still come back unchanged in `decode`.
+        # repair, generation, a missing root) starts from its mean offset (to its parent with `parents`, else to
+        # the root), turned with the body (`_place_never_given`): a pose the decoder's bounded residual can move
+        # from. Its given positions still come back unchanged in `decode`.
         model_mask = self.model_mask(mask)
         never = ~model_mask.any(axis=1)  # (B, J)
         base[np.broadcast_to(never[:, None, :], base.shape[:3])] = 0.0
@@ -416,7 +416,8 @@ class Representation:
         in some frames travels on with the body where the root is known longer. Without this a limb that is
         missing after the frames a window is conditioned on (a long limb repair, window by window) stays where
         it was last seen while the body walks away (measured: the repaired arm of a 2 s soccer clip 2 m from
-        the body at its end)."""
+        the body at its end). Added after the shipped models were trained: they never saw these bases in
+        training, and score better with them (CMU random 50 %: 5.9 mm against 6.6 in the training log)."""
         B, T, J, _ = filled.shape
         t = np.arange(T)[None, :, None]
         first = mask.argmax(axis=1)[:, None, :]  # (B, 1, J)

@@ -21,7 +21,6 @@ units of the baselines beside it.
 
 from __future__ import annotations
 
-
 import functools
 import math
 import time

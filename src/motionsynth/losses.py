@@ -69,53 +69,73 @@ def appearance_loss(outputs: list[torch.Tensor], target: torch.Tensor, weight: t
             weights. Under DDP each rank passes the global sums divided by the world size, so that the ranks'
             average is the loss of the whole global batch rather than a mean of per-rank means.
     """
-    total = target.new_zeros(())
-    for s, out in enumerate(outputs):
-        t = downsample(target, out.shape[-1])
-        err = (out - t).abs()
-        if weight is None:
+    scales = [(out, downsample(target, out.shape[-1]), None if weight is None else downsample(weight, out.shape[-1]))
+              for out in outputs]
+    return _l1_over_scales(scales, weight_sums)
+
+
+def velocity_weights(weight: torch.Tensor, length: int) -> torch.Tensor:
+    """(B, K, length - 1) weights of the frame-to-frame differences at one output scale: both frames weighted."""
+    w = downsample(weight, length)
+    return w[..., 1:] * w[..., :-1]
+
+
+def velocity_loss(outputs: list[torch.Tensor], target: torch.Tensor, weight: torch.Tensor | None = None,
+                  weight_sums: list[torch.Tensor] | None = None) -> torch.Tensor:
+    """Multi-scale L1 on frame-to-frame differences: sum over scales of the mean |diff(output) - diff(target)|,
+    the target down-sampled to each scale first. With ``weight`` (B, K, T) only differences between two weighted
+    frames count (the given entries of the generative path); ``weight_sums`` replace this batch's summed
+    `velocity_weights` as denominators (under DDP, as in `appearance_loss`)."""
+    diff = lambda y: y[..., 1:] - y[..., :-1]
+    scales = [(diff(out), diff(downsample(target, out.shape[-1])),
+               None if weight is None else velocity_weights(weight, out.shape[-1])) for out in outputs]
+    return _l1_over_scales(scales, weight_sums)
+
+
+def _l1_over_scales(scales: list[tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]],
+                    weight_sums: list[torch.Tensor] | None) -> torch.Tensor:
+    """Sum over (output, target, weight or None) triples of the (weighted) mean absolute difference."""
+    total = scales[0][1].new_zeros(())
+    for s, (out, target, w) in enumerate(scales):
+        err = (out - target).abs()
+        if w is None:
             total = total + err.mean()
         else:
-            w = downsample(weight, out.shape[-1])
             denominator = w.sum() if weight_sums is None else weight_sums[s]
             total = total + (err * w).sum() / denominator.clamp(min=1.0)
     return total
 
 
-def velocity_loss(outputs: list[torch.Tensor], target: torch.Tensor, weight: torch.Tensor | None = None) -> torch.Tensor:
-    """Multi-scale L1 on frame-to-frame differences: sum over scales of the mean |diff(output) - diff(target)|,
-    the target down-sampled to each scale first. With ``weight`` (B, K, T) only differences between two weighted
-    frames count (the given entries of the generative path)."""
-    total = target.new_zeros(())
-    for out in outputs:
-        t = downsample(target, out.shape[-1])
-        err = ((out[..., 1:] - out[..., :-1]) - (t[..., 1:] - t[..., :-1])).abs()
-        if weight is None:
-            total = total + err.mean()
-        else:
-            w = downsample(weight, out.shape[-1])
-            w = w[..., 1:] * w[..., :-1]
-            total = total + (err * w).sum() / w.sum().clamp(min=1.0)
-    return total
-
-
-def speed_loss(output: torch.Tensor, target: torch.Tensor, missing: torch.Tensor) -> torch.Tensor:
+def speed_loss(output: torch.Tensor, target: torch.Tensor, missing: torch.Tensor,
+               count: torch.Tensor | None = None) -> torch.Tensor:
     """Mean over (window, joint) of |mean speed of output - mean speed of target| over the frames where the
     joint is missing (at both ends of the step); output and target (B, 3J, T) positions, missing (B, 3J, T) in
-    [0, 1].
+    [0, 1]. The mean is over the (window, joint) pairs missing at some step, or ``count`` of them (under DDP:
+    the global number over the world size; see `speed_pairs`).
 
     The exact continuation of a motion is uncertain, its speed much less so (a walker keeps walking); an L1 on
     the values alone lets samples lose a little speed in every window, which compounds into a standstill when
     windows are chained (measured: 18 % per window on the CPU model)."""
     B, K, T = output.shape
     speed = lambda y: (y[..., 1:] - y[..., :-1]).view(B, K // 3, 3, T - 1).norm(dim=2)  # (B, J, T-1)
-    joint_missing = missing.view(B, K // 3, 3, T).amin(dim=2)
-    w = joint_missing[..., 1:] * joint_missing[..., :-1]
-    count = w.sum(dim=-1)
-    mean_speed = lambda y: (speed(y) * w).sum(dim=-1) / count.clamp(min=1.0)
+    w = _joint_steps(missing)
+    steps = w.sum(dim=-1)
+    mean_speed = lambda y: (speed(y) * w).sum(dim=-1) / steps.clamp(min=1.0)
     err = (mean_speed(output) - mean_speed(target)).abs()
-    has = (count > 0).float()
-    return (err * has).sum() / has.sum().clamp(min=1.0)
+    has = (steps > 0).float()
+    return (err * has).sum() / (has.sum() if count is None else count).clamp(min=1.0)
+
+
+def _joint_steps(missing: torch.Tensor) -> torch.Tensor:
+    """(B, J, T - 1): 1 where a joint is missing at both ends of a step, from a (B, 3J, T) channel mask."""
+    B, K, T = missing.shape
+    joint_missing = missing.view(B, K // 3, 3, T).amin(dim=2)
+    return joint_missing[..., 1:] * joint_missing[..., :-1]
+
+
+def speed_pairs(missing: torch.Tensor) -> torch.Tensor:
+    """The number of (window, joint) pairs `speed_loss` averages over."""
+    return (_joint_steps(missing).sum(dim=-1) > 0).sum()
 
 
 def lsgan_generator_loss(fake_scores: torch.Tensor) -> torch.Tensor:

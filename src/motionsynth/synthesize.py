@@ -64,8 +64,9 @@ class Synthesizer:
     # median seam jump of 60 s of generated walking fell from 3.5x to 2.4x the clip's median frame-to-frame
     # change (a CPU model trained with the speed loss; the test's limit is 3x). None = window // 4.
     margin: int | None = None
-    # Posterior codes of training windows (see `LatentBank`): a window with nothing known (the first window of a
-    # generation) draws z from them, not from the conditional prior. None (older checkpoints) = the prior.
+    # Posterior codes of training windows (see `LatentBank`): a window with nothing known (such as the first
+    # window of a generation) draws z from them, not from the conditional prior. None (older checkpoints) = the
+    # prior.
     latents: LatentBank | None = None
 
     # ------------------------------------------------------------------ facts
@@ -251,8 +252,8 @@ class Synthesizer:
         """How a (T, J) request is cut into windows: frames padded before and after it, and the window starts
         in the padded clip.
 
-        Where the first (last) frame is not wholly given, ``window // 8`` missing frames are added before
-        (after) the clip, so that the clip's own ends come from inside a window; they are cut off again. A
+        Where the first (last) frame is not wholly given, ``window // 8`` missing frames (at most ``margin``) are
+        added before (after) the clip, so that the clip's own ends come from inside a window; they are cut off again. A
         request that fits in one window stays in one, padded only as far as the window has room. Windows
         overlap by ``context + margin`` frames: window i + 1 is conditioned on ``context`` frames of window i
         that lie at least ``margin`` frames before its end, and re-synthesises the ``margin`` frames after them,
@@ -312,7 +313,8 @@ class Synthesizer:
             series, base, model_mask = self.representation.encode(win_pos, win_mask)
             eps_shape = (K, self.model.cfg.latent_channels, W // 8)
             noise = torch.randn(eps_shape, generator=gen)
-            # A window with nothing known (the first of a generation) draws z from the posterior codes of real
+            # A window with nothing known (the first of a generation; in a long backward prediction, the first
+            # windows before the given frames) draws z from the posterior codes of real
             # windows with the requested labels: the conditional prior of an empty window is one wide Gaussian
             # whose samples decode to a slow, average pose (see `LatentBank`). Later windows are conditioned on
             # the frames before them and use the conditional prior: drawn from the bank too, their motion did
@@ -375,5 +377,9 @@ def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu
         latents = LatentBank.from_tensors(tensors)
     except ValueError as e:
         raise CheckpointError(f"{folder / ckpt.MODEL_FILE}: {e}") from None
+    z_shape = (cfg.model.latent_channels, cfg.model.window // 8)
+    if latents is not None and tuple(latents.mu.shape[1:]) != z_shape:
+        raise CheckpointError(f"{folder / ckpt.MODEL_FILE}: latent bank codes of shape {tuple(latents.mu.shape[1:])}, "
+                              f"but the model's z is {z_shape}")
     return Synthesizer(model, representation, skeleton, float(record["fps"]), record.get("labels", {}), record,
                        torch.device(device), latents=latents)

@@ -207,11 +207,13 @@ class Trainer:
             visible_ratio = mask.float().mean(dim=(1, 2))
             logs: dict[str, torch.Tensor] = {}
             target = self.appearance_space([x])[0]
-            logs["app_rec"] = L.appearance_loss(self.appearance_space(out["rec"]), target)
+            rec_space = self.appearance_space(out["rec"])
+            gen_space = self.appearance_space(out["gen"]) if tc.two_branch else None
+            logs["app_rec"] = L.appearance_loss(rec_space, target)
             logs["kl_rec"] = L.kl_reconstructive(out["posterior"], visible_ratio)
             if tc.two_branch:
                 sums = self._world_share([L.downsample(m, o.shape[-1]).sum() for o in out["gen"]])
-                logs["app_gen"] = L.appearance_loss(self.appearance_space(out["gen"]), target, weight=m, weight_sums=sums)
+                logs["app_gen"] = L.appearance_loss(gen_space, target, weight=m, weight_sums=sums)
                 logs["kl_gen"] = L.kl_generative(out["posterior"], out["prior"])
                 fake = m * x + (1 - m) * out["gen"][-1]
             else:  # one-branch CVAE: z from the posterior only, the prior pulled towards it
@@ -220,14 +222,16 @@ class Trainer:
             total = tc.w_appearance * (logs["app_rec"] + logs.get("app_gen", 0.0)) + tc.w_kl * (
                 logs["kl_rec"] + logs["kl_gen"])
             if tc.w_velocity:
-                logs["vel_rec"] = L.velocity_loss(self.appearance_space(out["rec"]), target)
+                logs["vel_rec"] = L.velocity_loss(rec_space, target)
                 total = total + tc.w_velocity * logs["vel_rec"]
                 if tc.two_branch:
-                    logs["vel_gen"] = L.velocity_loss(self.appearance_space(out["gen"]), target, weight=m)
+                    sums = self._world_share([L.velocity_weights(m, o.shape[-1]).sum() for o in out["gen"]])
+                    logs["vel_gen"] = L.velocity_loss(gen_space, target, weight=m, weight_sums=sums)
                     total = total + tc.w_velocity * logs["vel_gen"]
             if tc.w_speed:  # on the path that synthesises at inference (one branch: the posterior's)
-                synthesised = out["gen"][-1] if tc.two_branch else out["rec"][-1]
-                logs["speed_gen"] = L.speed_loss(self.appearance_space([synthesised])[0], target, 1 - m)
+                synthesised = gen_space[-1] if tc.two_branch else rec_space[-1]
+                count = self._world_share([L.speed_pairs(1 - m)])
+                logs["speed_gen"] = L.speed_loss(synthesised, target, 1 - m, count=None if count is None else count[0])
                 total = total + tc.w_speed * logs["speed_gen"]
             if self.adversarial:
                 act, sty = batch["action"], batch["style"]
@@ -463,7 +467,15 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
             print(f"resumed {run_dir} at step {trainer.step}")
     elif init_from is not None:
         init_from = ckpt.resolve(init_from)
-        trainer.resume(init_from)
+        try:
+            trainer.resume(init_from)
+        except ckpt.CheckpointError as e:
+            raise ckpt.CheckpointError(f"--init-from {init_from}: its networks do not fit the ones this command's "
+                                       f"settings build ({e}); keep the model sizes and the adversarial switch "
+                                       "of the run it comes from") from None
+        if trainer.step >= cfg.train.steps:
+            raise ckpt.CheckpointError(f"--init-from {init_from} is at step {trainer.step}; --steps counts from the first "
+                             f"run's step 0, so ask for more than {trainer.step} (got {cfg.train.steps})")
         earlier = ckpt.load_record(init_from)
         trainer.lineage = {"checkpoint": str(init_from), "step": trainer.step, "config": earlier["config"],
                            "code_revision": earlier.get("code_revision"),

@@ -71,6 +71,9 @@ def run(args: argparse.Namespace) -> int:
     if args.resume and args.init_from:
         raise SystemExit("motionsynth train: --resume and --init-from exclude each other (--resume continues "
                          "RUN_DIR, --init-from starts it from another run's checkpoint)")
+    if args.resume and args.set:
+        raise SystemExit("motionsynth train: --set does not apply with --resume (a resumed run keeps the settings "
+                         "it was started with; only --steps may extend it); fine-tune with --init-from instead")
     trainer = train(cfg, args.out, data_root=args.data_root, resume=args.resume, device=args.device,
                     init_from=args.init_from)
     print(f"finished at step {trainer.step}; checkpoint in {args.out}")
