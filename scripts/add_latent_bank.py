@@ -10,11 +10,7 @@ theirs this way). It reads the checkpoint's own training data, so the same comma
 from __future__ import annotations
 
 import argparse
-import json
 import sys
-from pathlib import Path
-
-from safetensors.torch import save_file
 
 from motionsynth import checkpoint as ckpt
 from motionsynth.config import Config
@@ -40,15 +36,10 @@ def main(argv: list[str] | None = None) -> int:
     bank = trainer.latent_bank()
     tensors = {k: v for k, v in tensors.items() if not k.startswith("latents.")}
     tensors.update(bank.to_tensors())
-    tmp = folder / (ckpt.MODEL_FILE + ".tmp")
-    save_file({k: v.contiguous() for k, v in tensors.items()}, tmp)
-    tmp.chmod((folder / ckpt.MODEL_FILE).stat().st_mode)
-    tmp.replace(folder / ckpt.MODEL_FILE)
     record["latent_bank"] = {**trainer.latent_bank_record(bank), "added_by": "scripts/add_latent_bank.py",
                              "code_revision": ckpt.code_revision()}
-    tmp = folder / (ckpt.RECORD_FILE + ".tmp")
-    tmp.write_text(json.dumps(record, indent=1))
-    tmp.replace(folder / ckpt.RECORD_FILE)
+    training_state = ckpt.load_tensors(folder, ckpt.TRAIN_FILE) if (folder / ckpt.TRAIN_FILE).is_file() else None
+    ckpt.save_checkpoint(folder, tensors, record, training_state)  # weights and record replaced together
     print(f"{folder}: latent bank of {len(bank)} codes written to {ckpt.MODEL_FILE}")
     return 0
 

@@ -60,6 +60,11 @@ def save_checkpoint(folder: str | Path, model_tensors: dict[str, torch.Tensor], 
             with open(f, "rb") as fh:
                 os.fsync(fh.fileno())
         if folder.exists():
+            # A rewritten checkpoint keeps its permissions (mkdtemp makes 0700, safetensors files are 0600).
+            tmp.chmod(folder.stat().st_mode & 0o7777)
+            for f in tmp.iterdir():
+                if (folder / f.name).is_file():
+                    f.chmod((folder / f.name).stat().st_mode & 0o7777)
             old = folder.with_name(f".{folder.name}.old")
             shutil.rmtree(old, ignore_errors=True)
             folder.rename(old)

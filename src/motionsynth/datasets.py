@@ -18,7 +18,7 @@ import numpy as np
 
 from motionsynth.motion import Motion
 from motionsynth.paths import DataRootError, dataset_dir
-from motionsynth.skeleton import Skeleton
+from motionsynth.skeleton import Skeleton, ancestors, topological_order
 
 #: Frame rate each named dataset is used at by the model: CMU takes every 2nd frame of its 120 Hz files as the
 #: published loaders do; Bandai-Namco is used at its native 30 fps; Human3.6M at 50 Hz / 5 = 10 Hz as the paper.
@@ -426,11 +426,10 @@ class Representation:
         outside[..., self.root] = False
         if not outside.any():
             return
-        edge = np.where(t < first, first, last)  # (B, T, J): the given frame whose offset is held
-        root = filled[:, :, self.root]  # (B, T, 3)
-        at_edge = np.take_along_axis(filled, edge[..., None], axis=1) - np.take_along_axis(
-            root[:, :, None, :].repeat(J, axis=2), edge[..., None], axis=1)
-        filled[outside] = (root[:, :, None, :] + at_edge)[outside]
+        edge = np.where(t < first, first, last)[..., None]  # (B, T, J, 1): the given frame whose offset is held
+        root = filled[:, :, self.root : self.root + 1]  # (B, T, 1, 3)
+        at_edge = np.take_along_axis(filled, edge, axis=1) - np.take_along_axis(root, edge, axis=1)
+        filled[outside] = (root + at_edge)[outside]
 
     def _place_never_given(self, base: np.ndarray, positions: np.ndarray, mask: np.ndarray, never: np.ndarray) -> None:
         """In place on the (B, T, J, 3) normalised base: each never-given joint at its mean offset from its parent,
@@ -451,7 +450,7 @@ class Representation:
         c, s_ = np.cos(phi)[..., None], np.sin(phi)[..., None]  # (B, T, 1)
         feats = base * scale + mean  # root-relative offsets (the root's own channel holds the trajectory)
         parents = self.parents or tuple(-1 if j == self.root else self.root for j in range(J))
-        for j in _topological(parents):
+        for j in topological_order(parents):
             p = parents[j]
             sel = never[:, j]
             if j == self.root or p < 0 or not sel.any():
@@ -462,7 +461,7 @@ class Representation:
             start = feats[:, :, p] if p != self.root else 0.0
             feats[sel, :, j] = (start + turned)[sel]
         placed = np.clip((feats - mean) / scale, -1.5, 1.5)
-        base[never[:, None, :].repeat(T, axis=1)] = placed[never[:, None, :].repeat(T, axis=1)]
+        base[:] = np.where(never[:, None, :, None], placed, base)
 
     def _turn_pairs(self) -> list[tuple[int, int]]:
         """The facing pairs, and with ``parents`` each pair's halves too: (left, c) and (c, right), c the two
@@ -471,14 +470,9 @@ class Representation:
         pairs = list(self.facing)
         if not self.parents:
             return pairs
-        def chain(j: int) -> list[int]:
-            out = [j]
-            while self.parents[out[-1]] >= 0:
-                out.append(self.parents[out[-1]])
-            return out
         for left, right in self.facing:
-            up = chain(right)
-            common = next(j for j in chain(left) if j in up)
+            up = ancestors(self.parents, right)
+            common = next(j for j in ancestors(self.parents, left) if j in up)
             pairs += [(left, common), (common, right)]
         return pairs
 
@@ -505,14 +499,3 @@ class Representation:
         return cls(Normalizer.from_dict(d["normalizer"]), int(d["trajectory_joint"]),
                    tuple(tuple(int(j) for j in p) for p in d.get("facing", ())),
                    tuple(int(p) for p in d.get("parents", ())))
-
-
-def _topological(parents: Sequence[int]) -> list[int]:
-    """Joint indices with every parent before its children."""
-    depth = [0] * len(parents)
-    for j in range(len(parents)):
-        p, d = parents[j], 0
-        while p >= 0:
-            p, d = parents[p], d + 1
-        depth[j] = d
-    return sorted(range(len(parents)), key=depth.__getitem__)

@@ -273,20 +273,18 @@ def synthesize_batch(synth, positions: np.ndarray, mask: np.ndarray, samples: in
             torch.from_numpy(rep(base))]
     # Windows with nothing given draw z from the latent bank, as `complete` does (the same draw: the bank's
     # indices come from the generator's state after the noise).
-    banked = ~msk.any(axis=(1, 2)) if synth.latents is not None else np.zeros(B, bool)
     after_noise = gen.get_state()
+    priors = [synth._bank_prior(msk[b], K, int(act[b * K]), int(sty[b * K]),
+                                torch.Generator().set_state(after_noise)) for b in range(B)]
+    banked = np.array([p is not None for p in priors])
     with torch.no_grad():
         out = np.empty((B * K,) + tuple(series.shape[1:]), np.float32)
         for use_bank in (False, True):
             rows = np.flatnonzero(np.repeat(banked == use_bank, K))
             if not len(rows):
                 continue
-            prior = None
-            if use_bank:
-                draws = [synth.latents.draw(K, int(act[b * K]), int(sty[b * K]),
-                                            generator=torch.Generator().set_state(after_noise))
-                         for b in np.flatnonzero(banked)]
-                prior = tuple(torch.cat(parts).to(synth.device) for parts in zip(*draws))
+            drawn = [p for p in priors if p is not None]
+            prior = tuple(torch.cat(parts) for parts in zip(*drawn)) if use_bank else None
             out[rows] = synth._sample(*[a[rows] if torch.is_tensor(a) else a for a in args], prior)
     full = synth.representation.decode(out, rep(pos), rep(msk)).reshape(B, K, W, J, 3)
     decoded = np.stack([full[b, :, lead[b]:lead[b] + T] for b in range(B)])

@@ -103,12 +103,7 @@ class Skeleton:
 
     def topological_order(self) -> list[int]:
         """Joints ordered so that every parent comes before its children."""
-        order, frontier = [], [self.root]
-        while frontier:
-            j = frontier.pop(0)
-            order.append(j)
-            frontier.extend(self.children(j))
-        return order
+        return topological_order(self.parents)
 
     def part(self, name: str) -> tuple[int, ...]:
         """Joint indices of a named body part, or of a single joint given by name."""
@@ -172,6 +167,23 @@ class Skeleton:
         if missing:
             raise SkeletonError(f"skeleton record lacks {sorted(missing)}")
         return cls(d["name"], d["joint_names"], d["parents"], np.asarray(d["offsets"], np.float32), d.get("parts", {}))
+
+
+def topological_order(parents: Sequence[int]) -> list[int]:
+    """Indices of a parent list (-1 = a root) ordered so that every parent comes before its children: breadth
+    first from the roots, children in index order."""
+    order = [j for j, p in enumerate(parents) if p < 0]
+    for j in order:  # the list grows while it is walked
+        order.extend(c for c, p in enumerate(parents) if p == j)
+    return order
+
+
+def ancestors(parents: Sequence[int], j: int) -> list[int]:
+    """``j``, its parent, its parent's parent, ..., up to its root."""
+    chain = [j]
+    while parents[chain[-1]] >= 0:
+        chain.append(parents[chain[-1]])
+    return chain
 
 
 def derive_parts(joint_names: Sequence[str], parents: Sequence[int]) -> dict[str, tuple[int, ...]]:

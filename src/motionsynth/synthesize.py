@@ -313,16 +313,7 @@ class Synthesizer:
             series, base, model_mask = self.representation.encode(win_pos, win_mask)
             eps_shape = (K, self.model.cfg.latent_channels, W // 8)
             noise = torch.randn(eps_shape, generator=gen)
-            # A window with nothing known (the first of a generation; in a long backward prediction, the first
-            # windows before the given frames) draws z from the posterior codes of real
-            # windows with the requested labels: the conditional prior of an empty window is one wide Gaussian
-            # whose samples decode to a slow, average pose (see `LatentBank`). Later windows are conditioned on
-            # the frames before them and use the conditional prior: drawn from the bank too, their motion did
-            # not follow on from those frames (median hand-over jump 3.4x the clip's median elsewhere, against
-            # 1.7x, on 60 s of generated walking at step 6,000 of the shipped CMU run).
-            prior = None
-            if self.latents is not None and not win_mask.any():
-                prior = tuple(t.to(self.device) for t in self.latents.draw(K, action, style, generator=gen))
+            prior = self._bank_prior(win_mask, K, action, style, gen)
             result = self._sample(torch.from_numpy(series), torch.from_numpy(model_mask), act, sty, noise,
                                   temperature, torch.from_numpy(base), prior)
             synth = self.representation.decode(result, win_pos, win_mask)
@@ -343,6 +334,21 @@ class Synthesizer:
                 progress(i + 1, len(starts))
         out = out[:, lead:lead + T]
         return np.where(mask[None, ..., None], positions[None], out).astype(np.float32)
+
+    def _bank_prior(self, known: np.ndarray, K: int, action: int, style: int,
+                    generator: torch.Generator) -> tuple[torch.Tensor, torch.Tensor] | None:
+        """The (mu, logvar) that replace the conditional prior for K samples of a window whose known entries are
+        ``known`` (any shape), or None to keep the conditional prior.
+
+        A window with nothing known (the first of a generation; in a long backward prediction, the windows
+        before the given frames) draws z from the posterior codes of real windows with the requested labels:
+        the conditional prior of an empty window is one wide Gaussian whose samples decode to a slow, average
+        pose (see `LatentBank`). Windows with known frames keep the conditional prior: drawn from the bank too,
+        their motion did not follow on from those frames (median hand-over jump 3.4x the clip's median
+        elsewhere, against 1.7x, on 60 s of generated walking at step 6,000 of the shipped CMU run)."""
+        if self.latents is None or known.any():
+            return None
+        return tuple(t.to(self.device) for t in self.latents.draw(K, action, style, generator=generator))
 
     def _sample(self, series, mask, action, style, noise, temperature, base, prior=None) -> np.ndarray:
         """One window for K samples: the prior path with explicit noise; (K, C, W) numpy."""

@@ -131,6 +131,7 @@ class Trainer:
         self.masks = MaskSampler(rng=self.rng)
         self.history: list[dict[str, float]] = []
         self.lineage: dict[str, Any] | None = None  # the run this one was initialised from (`train`'s init_from)
+        self._bank_cache: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # see `_bank_windows`
         if self.ddp.world > 1:
             ids = [self.ddp.local_rank] if self.device.type == "cuda" else None
             self.model_ddp = DDP(self.model, device_ids=ids)
@@ -341,33 +342,40 @@ class Trainer:
             **({"initialised_from": self.lineage} if self.lineage else {}),
         }
 
+    def _bank_windows(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The training windows the latent bank encodes, drawn once per trainer (the same at every checkpoint):
+        up to ``LATENT_BANK["per_label"]`` for every (action, style) pair found among ``LATENT_BANK["pool"]``
+        windows of their own random stream (the training stream is left alone). (N, T, J, 3) positions, (N,)
+        action and (N,) style indices."""
+        if self._bank_cache is None:
+            pool = LATENT_BANK["pool"]
+            rng = np.random.default_rng(LATENT_BANK["seed"])
+            positions, labels = self.data.train.sample(pool, rng, rotate=self.cfg.train.rotate)
+            action = labels.get("action", np.full(pool, -1))
+            style = labels.get("style", np.full(pool, -1))
+            keep: list[int] = []
+            for a, st in sorted(set(zip(action.tolist(), style.tolist()))):
+                keep += np.flatnonzero((action == a) & (style == st))[:LATENT_BANK["per_label"]].tolist()
+            idx = np.array(sorted(keep))
+            self._bank_cache = (positions[idx], action[idx], style[idx])
+        return self._bank_cache
+
     @torch.no_grad()
-    def latent_bank(self, per_label: int = LATENT_BANK["per_label"], pool: int = LATENT_BANK["pool"],
-                    seed: int = LATENT_BANK["seed"]) -> LatentBank:
-        """The posterior codes of up to ``per_label`` training windows for every (action, style) pair found among
-        ``pool`` windows drawn with their own random stream (the training stream is left alone), each encoded
-        with nothing given, as in the ``empty`` task (see `LatentBank`)."""
+    def latent_bank(self) -> LatentBank:
+        """The posterior codes of `_bank_windows`, each encoded with nothing given, as in the ``empty`` task
+        (see `LatentBank`)."""
+        positions, action, style = self._bank_windows()
         was_training = self.model.training
         self.model.eval()
-        rng = np.random.default_rng(seed)
-        positions, labels = self.data.train.sample(pool, rng, rotate=self.cfg.train.rotate)
-        action = labels.get("action", np.full(pool, -1))
-        style = labels.get("style", np.full(pool, -1))
-        keep: list[int] = []
-        for pair in sorted(set(zip(action.tolist(), style.tolist()))):
-            keep += np.flatnonzero((action == pair[0]) & (style == pair[1]))[:per_label].tolist()
-        keep_idx = np.array(sorted(keep))
         mus, logvars = [], []
-        for i in range(0, len(keep_idx), 256):
-            sel = keep_idx[i : i + 256]
-            empty = np.zeros(positions[sel].shape[:3], bool)
-            series, _, model_mask = self.encode(positions[sel], empty, keep_missing=True)
+        for i in range(0, len(positions), 256):
+            chunk = positions[i : i + 256]
+            series, _, model_mask = self.encode(chunk, np.zeros(chunk.shape[:3], bool), keep_missing=True)
             mu, logvar = self.model.posterior(series, model_mask)
             mus.append(mu.cpu())
             logvars.append(logvar.cpu())
         self.model.train(was_training)
-        return LatentBank(torch.cat(mus), torch.cat(logvars), torch.from_numpy(action[keep_idx]),
-                          torch.from_numpy(style[keep_idx]))
+        return LatentBank(torch.cat(mus), torch.cat(logvars), torch.from_numpy(action), torch.from_numpy(style))
 
     @staticmethod
     def latent_bank_record(bank: LatentBank) -> dict[str, Any]:
@@ -407,7 +415,8 @@ class Trainer:
         ckpt.prune(run_dir, self.cfg.train.keep_checkpoints)
         return run_dir / name
 
-    def resume(self, path: str | Path) -> None:
+    def resume(self, path: str | Path) -> dict[str, Any]:
+        """Restore every network, optimiser and random stream from a training checkpoint; returns its record."""
         folder = ckpt.resolve(path)
         record = ckpt.load_record(folder)
         saved = record["skeleton"]
@@ -438,6 +447,7 @@ class Trainer:
         self.rng.bit_generator.state = record["rng_numpy"]
         self.step = int(record["step"])
         self.lineage = record.get("initialised_from")
+        return record
 
 
 # ------------------------------------------------------------------------------------------------ the loop
@@ -468,15 +478,15 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
     elif init_from is not None:
         init_from = ckpt.resolve(init_from)
         try:
-            trainer.resume(init_from)
+            earlier = trainer.resume(init_from)
         except ckpt.CheckpointError as e:
             raise ckpt.CheckpointError(f"--init-from {init_from}: its networks do not fit the ones this command's "
                                        f"settings build ({e}); keep the model sizes and the adversarial switch "
                                        "of the run it comes from") from None
         if trainer.step >= cfg.train.steps:
-            raise ckpt.CheckpointError(f"--init-from {init_from} is at step {trainer.step}; --steps counts from the first "
-                             f"run's step 0, so ask for more than {trainer.step} (got {cfg.train.steps})")
-        earlier = ckpt.load_record(init_from)
+            raise ckpt.CheckpointError(f"--init-from {init_from} is at step {trainer.step}; --steps counts from the "
+                                       f"first run's step 0, so ask for more than {trainer.step} "
+                                       f"(got {cfg.train.steps})")
         trainer.lineage = {"checkpoint": str(init_from), "step": trainer.step, "config": earlier["config"],
                            "code_revision": earlier.get("code_revision"),
                            "initialised_from": earlier.get("initialised_from")}
