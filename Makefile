@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 # The shared data folder sits beside the checkout in development and CI; users set MOTIONSYNTH_DATA themselves.
 export MOTIONSYNTH_DATA ?= $(if $(wildcard ../shared/data),$(abspath ../shared/data),)
 
-.PHONY: setup test test-fast demo bench web clean
+.PHONY: setup test test-fast fuzz demo bench web clean
 
 setup: $(VENV)/.installed
 
@@ -19,6 +19,10 @@ test: setup
 
 test-fast: setup
 	$(PY) -m pytest -q -m "not slow"
+
+# The fuzz suite's long profile (over 20,000 generated malformed and valid inputs; `make test` runs its ci profile).
+fuzz: setup
+	HYPOTHESIS_PROFILE=long $(PY) -m pytest -q tests/fuzz
 
 demo: setup
 	$(PY) -m motionsynth demo --out demo

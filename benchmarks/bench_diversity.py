@@ -69,7 +69,7 @@ def root_relative(x: np.ndarray, root: int) -> np.ndarray:
     return x - x[..., root:root + 1, :]
 
 
-def evaluate(checkpoint: str | None, data_root: str | None, per_file: int, labels: bool) -> dict:
+def measure(checkpoint: str | None, data_root: str | None, per_file: int, labels: bool) -> dict:
     synth = load(checkpoint)
     windows = test_windows(synth, data_root, per_file)
     root = synth.skeleton.root
@@ -109,7 +109,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-labels", action="store_true", help="predict without the action label")
     ap.add_argument("--out", type=Path, default=REPO / "benchmarks" / "results" / "diversity.json")
     args = ap.parse_args(argv)
-    results = [evaluate(c, args.data_root, args.windows_per_file, not args.no_labels)
+    results = [measure(c, args.data_root, args.windows_per_file, not args.no_labels)
                for c in (args.checkpoint or [None])]
     report = {
         "benchmark": "diversity (APD) of predicted futures, CMU-Mocap test clips",

@@ -57,7 +57,7 @@ def seam_jumps(synth, positions: np.ndarray) -> dict[str, float]:
     v = np.diff(p, axis=0)
     accel = np.linalg.norm(v[1:] - v[:-1], axis=-1).mean(axis=1) * 1000  # accel[t - 2]: the jump at frame t
     seams = synth.seams(len(p))
-    frames = np.clip(seams[:, None] + np.arange(synth._margin + 1)[None], 2, len(p) - 1)
+    frames = np.clip(seams[:, None] + np.arange(synth.margin_frames + 1)[None], 2, len(p) - 1)
     inside = np.zeros(len(accel), bool)
     inside[frames.ravel() - 2] = True
     jump, elsewhere = accel[frames - 2].max(axis=1), accel[~inside]
@@ -65,7 +65,7 @@ def seam_jumps(synth, positions: np.ndarray) -> dict[str, float]:
             "elsewhere_median": float(np.median(elsewhere)), "elsewhere_p95": float(np.percentile(elsewhere, 95))}
 
 
-def evaluate(checkpoint: str | None, data_root: str | None) -> dict:
+def measure(checkpoint: str | None, data_root: str | None) -> dict:
     synth = load(checkpoint)
     root = synth.skeleton.root
     t0 = time.perf_counter()
@@ -92,7 +92,7 @@ def evaluate(checkpoint: str | None, data_root: str | None) -> dict:
             "real_seconds": round(clip.num_frames / synth.fps, 1)}
     rec = synth.record
     return {"checkpoint": str(checkpoint or "cmu"), "step": rec.get("step"), "code_revision": rec.get("code_revision"),
-            "latent_bank": synth.latents is not None, "margin": synth._margin, "context": synth.context,
+            "latent_bank": synth.latents is not None, "margin": synth.margin_frames, "context": synth.context,
             "generated": generated, "continued": continued, "seconds": round(time.perf_counter() - t0, 1)}
 
 
@@ -103,7 +103,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--data-root", default=None, metavar="DIR")
     ap.add_argument("--out", type=Path, default=REPO / "benchmarks" / "results" / "long_motion.json")
     args = ap.parse_args(argv)
-    results = [evaluate(c, args.data_root) for c in (args.checkpoint or [None])]
+    results = [measure(c, args.data_root) for c in (args.checkpoint or [None])]
     report = {"benchmark": "long motions: speed over time and window hand-overs", "protocol": __doc__,
               "machine": f"{platform.machine()}, {__import__('os').cpu_count()} cores, Python "
                          f"{platform.python_version()}", "results": results}

@@ -24,7 +24,8 @@ import numpy as np
 import torch
 
 from motionsynth.config import Config, preset
-from motionsynth.datasets import Representation, WindowDataset
+from motionsynth.datasets import WindowDataset
+from motionsynth.representation import Representation
 from motionsynth.formats.expmap import CMU_SKELETON
 from motionsynth.motion import Motion
 from motionsynth.train import Data, Trainer

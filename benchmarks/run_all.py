@@ -24,9 +24,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from motionsynth import evaluate as ev  # noqa: E402
+from motionsynth import evaluation as ev  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results"
+#: The evaluation protocols, then the speed benchmark (bench_speed.py), in report order.
+NAMES = (*ev.PROTOCOLS, "speed")
 
 #: Per-protocol arguments of the full benchmark: window caps keep the total on 2 CPU cores under ~15 minutes.
 BENCH: dict[str, dict] = {
@@ -245,10 +247,10 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="a few windows per protocol (pipeline check)")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args()
-    names = args.only.split(",") if args.only else list(ev.PROTOCOLS)
-    unknown = [n for n in names if n not in ev.PROTOCOLS]
+    names = args.only.split(",") if args.only else list(NAMES)
+    unknown = [n for n in names if n not in NAMES]
     if unknown:
-        ap.error(f"unknown protocols {unknown}; choose from {', '.join(ev.PROTOCOLS)}")
+        ap.error(f"unknown protocols {unknown}; choose from {', '.join(NAMES)}")
     settings = QUICK if args.quick else BENCH
     args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.time()

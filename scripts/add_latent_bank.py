@@ -14,8 +14,9 @@ import sys
 
 from motionsynth import checkpoint as ckpt
 from motionsynth.config import Config
-from motionsynth.datasets import Representation
-from motionsynth.train import Trainer, prepare_data
+from motionsynth.representation import Representation
+from motionsynth.model import CVAE
+from motionsynth.train import bank_windows, latent_bank, latent_bank_record, prepare_data
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -30,13 +31,13 @@ def main(argv: list[str] | None = None) -> int:
     if data.representation.to_dict() != Representation.from_dict(record["representation"]).to_dict():
         sys.exit(f"{folder}: the normalisation fitted on this data differs from the checkpoint's; is it the data "
                  "the checkpoint was trained on?")
-    trainer = Trainer(cfg, data)
+    model = CVAE(cfg.model)
     tensors = ckpt.load_tensors(folder)
-    ckpt.load_state(trainer.model, tensors, "model", str(folder))
-    bank = trainer.latent_bank()
+    ckpt.load_state(model, tensors, "model", str(folder))
+    bank = latent_bank(model, data.representation, bank_windows(data.train, cfg.train.rotate))
     tensors = {k: v for k, v in tensors.items() if not k.startswith("latents.")}
     tensors.update(bank.to_tensors())
-    record["latent_bank"] = {**trainer.latent_bank_record(bank), "added_by": "scripts/add_latent_bank.py",
+    record["latent_bank"] = {**latent_bank_record(bank), "added_by": "scripts/add_latent_bank.py",
                              "code_revision": ckpt.code_revision()}
     training_state = ckpt.load_tensors(folder, ckpt.TRAIN_FILE) if (folder / ckpt.TRAIN_FILE).is_file() else None
     ckpt.save_checkpoint(folder, tensors, record, training_state)  # weights and record replaced together

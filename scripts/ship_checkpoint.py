@@ -149,7 +149,7 @@ def ship(source: Path, name: str, dest_root: Path, command: str | None = None, m
         raise ckpt.CheckpointError(f"{source} was trained on data {record.get('data')!r}, not {name!r}")
     new = shipped_record(record, name, source, command)
     if data_root is not None:
-        from motionsynth.train import validate_checkpoint
+        from motionsynth.evaluation.validation import validate_checkpoint
 
         new["validation"] = validate_checkpoint(source, data_root)["tasks"]
         new["validation_code_revision"] = ckpt.code_revision()

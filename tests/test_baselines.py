@@ -150,3 +150,26 @@ def test_nearest_neighbour_picks_window_closest_on_given_entries():
     np.testing.assert_array_equal(out[:, 1], windows[3, :, 1])
     with pytest.raises(ValueError, match="train_windows must have shape"):
         baselines.nearest_neighbour(x, mask, windows[:, :4])
+
+
+def test_mean_offset_hangs_a_never_given_arm_at_its_mean_bone_lengths(data_root):
+    """On real CMU windows with the left arm missing throughout: given entries come back unchanged, and every
+    arm joint sits at its mean offset's length from its parent (the offsets are only turned)."""
+    import motionsynth
+    from motionsynth import formats
+    from motionsynth.baselines import mean_offset
+    from motionsynth.masks import parse_mask
+
+    synth = motionsynth.load("cmu")
+    clip = formats.load(data_root / "cmu_mocap" / "test" / "walking" / "walking_1.txt").resample(synth.fps)
+    x = np.stack([clip.positions[s:s + 64] for s in (0, 100)])
+    mask = parse_mask("joints:left_arm", 64, synth.skeleton)
+    out = mean_offset(x, mask, synth.representation)
+    assert out.shape == x.shape and out.dtype == x.dtype
+    np.testing.assert_array_equal(out[:, mask], x[:, mask])
+    rep, parents = synth.representation, synth.skeleton.parents
+    for j in synth.skeleton.part("left_arm"):
+        p = parents[j]
+        expected = np.linalg.norm(rep.normalizer.mean[j] - (rep.normalizer.mean[p] if p != rep.root else 0.0))
+        bone = np.linalg.norm(out[:, :, j] - out[:, :, p], axis=-1)
+        np.testing.assert_allclose(bone, expected, atol=2e-3)

@@ -104,7 +104,7 @@ def test_generator_errors_name_the_argument(call, words):
 
 
 def test_mask_error_is_a_user_error():
-    assert issubclass(MaskError, ValueError) and MaskError in USER_ERRORS
+    assert issubclass(MaskError, ValueError) and issubclass(MaskError, USER_ERRORS)
 
 
 # ------------------------------------------------------------------------------------------------ text form

@@ -217,7 +217,7 @@ def seam_jumps(synth, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
     p = motion.positions.astype(np.float64)
     v = np.diff(p, axis=0)  # v[t] = p[t + 1] - p[t]
     accel = np.linalg.norm(v[1:] - v[:-1], axis=-1).mean(axis=1)  # accel[t - 2] is the jump at frame t
-    frames = np.clip(synth.seams(motion.num_frames)[:, None] + np.arange(synth._margin + 1)[None], 2,
+    frames = np.clip(synth.seams(motion.num_frames)[:, None] + np.arange(synth.margin_frames + 1)[None], 2,
                      motion.num_frames - 1)
     inside = np.zeros(len(accel), bool)
     inside[frames.ravel() - 2] = True
@@ -279,7 +279,7 @@ def test_seams_are_where_a_window_takes_over(synth):
     each handing over through a 16-frame margin; the last one changes nothing before frame 72). Frames before a
     seam are final once their window is done: a longer request with the same seed, whose windows there are the
     same, returns the same frames."""
-    assert synth._margin == 16 and synth.context == 16
+    assert synth.margin_frames == 16 and synth.context == 16
     assert synth.seams(100).tolist() == [40, 72]
     assert synth.seams(200).tolist() == [40, 72, 104, 136, 168]
     short, long = (synth.generate("walking", frames=n, samples=1, seed=5)[0].positions for n in (100, 200))

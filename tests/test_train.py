@@ -20,7 +20,7 @@ from motionsynth import checkpoint as ckpt
 from motionsynth.config import Config, preset
 from motionsynth.errors import CheckpointError
 from motionsynth.model import CVAE
-from motionsynth.train import Data, Dist, Trainer, prepare_data, resolve_fps
+from motionsynth.train import Data, Dist, Trainer, prepare_data, resolve_fps, resume, save
 
 pytestmark = pytest.mark.slow  # every test reads the whole CMU training set (once per module)
 
@@ -92,6 +92,26 @@ def test_train_step_logs_every_loss(data: Data):
     assert set(one_branch.train_step(one_branch.next_batch())) == {"app_rec", "kl_rec", "kl_gen", "total"}
 
 
+def test_bf16_autocast_runs_on_the_cpu_and_stays_near_float32(data: Data):
+    """The same first batch in float32 and under bf16 autocast: every loss term within 5 % or 0.002 (bf16 keeps 8
+    bits of mantissa, about 0.4 % of outputs of order 1), finite, and the weights move."""
+    exact, fast = Trainer(tiny_config(), data), Trainer(tiny_config(bf16=True), data)
+    before = {k: v.clone() for k, v in fast.model.state_dict().items()}
+    a, b = exact.train_step(exact.next_batch()), fast.train_step(fast.next_batch())
+    assert set(a) == set(b) and all(np.isfinite(v) for v in b.values())
+    for key in ("app_rec", "app_gen", "kl_rec", "kl_gen", "total"):
+        assert b[key] == pytest.approx(a[key], rel=0.05, abs=2e-3), key
+    assert any(not torch.equal(before[k], v) for k, v in fast.model.state_dict().items())
+
+
+def test_the_callers_config_is_not_changed(data: Data):
+    cfg = tiny_config()
+    copy = Config.from_dict(cfg.to_dict())
+    trainer = Trainer(cfg, data)
+    assert cfg.to_dict() == copy.to_dict()
+    assert trainer.cfg.model.num_joints == data.train.skeleton.num_joints
+
+
 def test_optional_losses_join_the_total(data: Data):
     trainer = Trainer(tiny_config(w_velocity=3.0, w_speed=7.0), data)
     logs = trainer.train_step(trainer.next_batch())
@@ -122,7 +142,7 @@ def test_every_checkpoint_carries_a_latent_bank(data: Data, tmp_path: Path):
 
     trainer = Trainer(tiny_config(), data)
     run_steps(trainer, 1)
-    folder = trainer.save(tmp_path / "run")
+    folder = save(trainer, tmp_path / "run")
     tensors = ckpt.load_tensors(folder)
     n = ckpt.load_record(folder)["latent_bank"]["codes"]
     assert tensors["latents.mu"].shape == (n, 8, 4) == tensors["latents.logvar"].shape
@@ -138,17 +158,17 @@ def test_resume_reproduces_the_uninterrupted_run_exactly(data: Data, tmp_path: P
     # A: 6 steps, checkpointed after step 3 (as the training loop does)
     a = Trainer(tiny_config(), data)
     first_a = run_steps(a, 3)
-    a.save(tmp_path / "a")
+    save(a, tmp_path / "a")
     rest_a = run_steps(a, 3)
     # B: 3 steps and a checkpoint, then the process "dies"
     b = Trainer(tiny_config(), data)
     assert run_steps(b, 3) == first_a
-    b.save(tmp_path / "b")
+    save(b, tmp_path / "b")
     del b
     # C: a fresh trainer with other initial weights and random streams, resumed from B's checkpoint
     c = Trainer(tiny_config(seed=123), data)
     torch.manual_seed(999)
-    c.resume(tmp_path / "b")
+    resume(c, tmp_path / "b")
     assert c.step == 3
     rest_c = run_steps(c, 3)
     assert rest_c == rest_a  # every loss of every step, bit for bit
@@ -163,7 +183,7 @@ def test_save_writes_atomically_and_prunes(data: Data, tmp_path: Path, monkeypat
     run = tmp_path / "run"
     for _ in range(3):
         run_steps(trainer, 1)
-        trainer.save(run)
+        save(trainer, run)
     assert sorted(p.name for p in run.iterdir()) == ["latest", "step-0000002", "step-0000003"]
     assert (run / "latest").read_text().strip() == "step-0000003"
     assert sorted(p.name for p in (run / "step-0000003").iterdir()) == [ckpt.RECORD_FILE, ckpt.MODEL_FILE,
@@ -183,7 +203,7 @@ def test_save_writes_atomically_and_prunes(data: Data, tmp_path: Path, monkeypat
 
     monkeypatch.setattr(ckpt, "save_file", crash_after_half)
     with pytest.raises(OSError, match="No space"):
-        trainer.save(run)
+        save(trainer, run)
     monkeypatch.undo()
     assert sorted(p.name for p in run.iterdir()) == ["latest", "step-0000002", "step-0000003"]  # no temp folder left
     assert ckpt.load_record(run)["step"] == 3
@@ -195,11 +215,11 @@ def test_save_writes_atomically_and_prunes(data: Data, tmp_path: Path, monkeypat
 def saved(data: Data, tmp_path: Path) -> Path:
     trainer = Trainer(tiny_config(), data)
     run_steps(trainer, 1)
-    return trainer.save(tmp_path / "run")
+    return save(trainer, tmp_path / "run")
 
 
 def resume_into_fresh_trainer(data: Data, where: Path) -> None:
-    Trainer(tiny_config(), data).resume(where)
+    resume(Trainer(tiny_config(), data), where)
 
 
 def test_truncated_weights_are_a_checkpoint_error(data: Data, saved: Path):
@@ -261,7 +281,7 @@ def test_weights_of_another_size_are_a_checkpoint_error(data: Data, saved: Path)
     cfg = tiny_config()
     cfg.model.widths = (24, 48)
     with pytest.raises(CheckpointError, match="do not fit the network") as err:
-        Trainer(cfg, data).resume(saved)
+        resume(Trainer(cfg, data), saved)
     assert str(saved) in str(err.value)
 
 
@@ -494,3 +514,28 @@ def test_torchrun_cli_matches_one_process(small_root: Path, uninterrupted: Path,
     ddp_w, ref_w = ckpt.load_tensors(out), ckpt.load_tensors(uninterrupted / "step-0000002")
     assert ddp_w.keys() == ref_w.keys()
     assert max((ddp_w[k] - ref_w[k]).abs().max().item() for k in ref_w) < 1e-4
+
+
+def test_the_gpu_script_stops_at_its_time_budget_and_exports_flat(small_root: Path, tmp_path: Path):
+    """scripts/train_gpu.py on the CPU at a tiny size: a 1-second budget stops the run long before its step
+    limit, with a validated checkpoint whose files land in OUT itself, and OUT continues with --init-from."""
+    out = tmp_path / "gpu"
+    tiny = ["--set", "model.widths=16,32", "--set", "model.latent_channels=8",
+            "--set", "model.disc_width=16", "--set", "train.val_windows=4"]
+    done = subprocess.run([sys.executable, str(REPO / "scripts" / "train_gpu.py"), str(out), "--preset", "cpu",
+                           "--device", "cpu", "--data-root", str(small_root), "--batch-size", "4",
+                           "--minutes", str(1 / 60), "--steps", "100000", *tiny],
+                          env=ENV, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "time budget of 1 s spent at step" in done.stdout + done.stderr
+    record = json.loads((out / "checkpoint.json").read_text())
+    assert 0 < record["step"] < 100000 and record["config"]["train"]["bf16"] is True
+    assert set(record["validation"]) == {"predict 10->25", "inbetween gap 30", "keyframes every 8",
+                                         "left_arm missing", "random 50%"}
+    assert {p.name for p in out.iterdir()} == {"model.safetensors", "checkpoint.json", "train.safetensors",
+                                               "log.jsonl", "run"}
+    again = subprocess.run(cli_train(small_root, tmp_path / "next", "--steps", str(record["step"] + 2),
+                                     "--init-from", str(out), "--batch-size", "4", *tiny),
+                           env=ENV, capture_output=True, text=True, timeout=600)
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert f"initialised from {out} at step {record['step']}" in again.stdout

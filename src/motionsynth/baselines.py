@@ -14,8 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from motionsynth.representation import (Representation, gather_frames, interpolate_in_time, last_given_frame,
+                                         next_given_frame)
+
 __all__ = ["zero_velocity", "constant_velocity", "linear_interpolation", "nearest_neighbour",
-           "nearest_window_indices"]
+           "nearest_window_indices", "k_nearest_window_indices", "nearest_neighbour_shifted", "mean_offset"]
 
 
 def _prepare(x, mask) -> tuple[np.ndarray, np.ndarray, bool]:
@@ -52,25 +55,6 @@ def _prepare(x, mask) -> tuple[np.ndarray, np.ndarray, bool]:
     return xf, mb, single
 
 
-def _last_given(m: np.ndarray) -> np.ndarray:
-    """(B, T, J) index of the last given frame <= t for each joint, -1 if none."""
-    t = np.arange(m.shape[1])[None, :, None]
-    return np.maximum.accumulate(np.where(m, t, -1), axis=1)
-
-
-def _next_given(m: np.ndarray) -> np.ndarray:
-    """(B, T, J) index of the first given frame >= t for each joint, T if none."""
-    T = m.shape[1]
-    t = np.arange(T)[None, :, None]
-    return np.minimum.accumulate(np.where(m, t, T)[:, ::-1], axis=1)[:, ::-1]
-
-
-def _gather(x: np.ndarray, frames: np.ndarray) -> np.ndarray:
-    """x[b, frames[b, t, j], j] for every (b, t, j): (B, T, J, 3). Out-of-range frames are clipped (callers mask)."""
-    idx = np.clip(frames, 0, x.shape[1] - 1)
-    return np.take_along_axis(x, idx[..., None], axis=1)
-
-
 def _finish(m: np.ndarray, fill: np.ndarray, single: bool, like, fill_never: bool = True) -> np.ndarray:
     """Fill joints never given with the centroid of the others, copy given entries back, restore shape/dtype."""
     never = ~m.any(axis=1)  # (B, J)
@@ -100,8 +84,8 @@ def zero_velocity(x, mask) -> np.ndarray:
         Full series, shape and dtype of ``x``, given entries unchanged.
     """
     xf, m, single = _prepare(x, mask)
-    last, nxt = _last_given(m), _next_given(m)
-    fill = _gather(xf, np.where(last >= 0, last, nxt))
+    last, nxt = last_given_frame(m), next_given_frame(m)
+    fill = gather_frames(xf, np.where(last >= 0, last, nxt))
     return _finish(m, fill, single, x)
 
 
@@ -123,20 +107,20 @@ def constant_velocity(x, mask) -> np.ndarray:
     xf, m, single = _prepare(x, mask)
     B, T, J = m.shape
     t = np.arange(T)[None, :, None]
-    last, nxt = _last_given(m), _next_given(m)
+    last, nxt = last_given_frame(m), next_given_frame(m)
     # Given frame strictly before / after each t, so that frame a's predecessor is before_t[a].
     before_t = np.concatenate([np.full((B, 1, J), -1), last[:, :-1]], axis=1)
     after_t = np.concatenate([nxt[:, 1:], np.full((B, 1, J), T)], axis=1)
 
     a = last
     a_prev = np.take_along_axis(before_t, np.clip(a, 0, T - 1), axis=1)
-    x_a, x_ap = _gather(xf, a), _gather(xf, a_prev)
+    x_a, x_ap = gather_frames(xf, a), gather_frames(xf, a_prev)
     forward_vel = np.where((a_prev >= 0)[..., None], (x_a - x_ap) / np.maximum(a - a_prev, 1)[..., None], 0.0)
     forward = x_a + (t - a)[..., None] * forward_vel
 
     b = nxt
     b_next = np.take_along_axis(after_t, np.clip(b, 0, T - 1), axis=1)
-    x_b, x_bn = _gather(xf, b), _gather(xf, b_next)
+    x_b, x_bn = gather_frames(xf, b), gather_frames(xf, b_next)
     backward_vel = np.where((b_next < T)[..., None], (x_bn - x_b) / np.maximum(b_next - b, 1)[..., None], 0.0)
     backward = x_b - (b - t)[..., None] * backward_vel
 
@@ -163,14 +147,7 @@ def linear_interpolation(x, mask) -> np.ndarray:
         Full series, shape and dtype of ``x``, given entries unchanged.
     """
     xf, m, single = _prepare(x, mask)
-    T = m.shape[1]
-    t = np.arange(T)[None, :, None]
-    a, b = _last_given(m), _next_given(m)
-    x_a, x_b = _gather(xf, a), _gather(xf, b)
-    both = (a >= 0) & (b < T)
-    w = np.where(both & (b > a), (t - a) / np.maximum(b - a, 1), 0.0)[..., None]
-    inside = x_a + w * (x_b - x_a)
-    fill = np.where(both[..., None], inside, np.where((a >= 0)[..., None], x_a, x_b))
+    fill = interpolate_in_time(xf, m)
     return _finish(m, fill, single, x)
 
 
@@ -208,6 +185,33 @@ def nearest_window_indices(x, mask, train_windows, chunk: int = 256) -> np.ndarr
     return best_i
 
 
+def k_nearest_window_indices(x: np.ndarray, train_windows: np.ndarray, k: int, chunk: int = 64) -> np.ndarray:
+    """Indices of the ``k`` training windows closest to each motion over every entry, nearest first.
+
+    The unmasked, top-k twin of `nearest_window_indices` (a stochastic baseline takes the futures of several
+    windows whose histories are nearest): squared L2 over all numbers, computed exactly (``scipy``'s ``cdist``)
+    ``chunk`` motions at a time.
+
+    Args:
+        x: (B, ...) motions; train_windows: (N, ...) of the same trailing shape.
+        k: neighbours per motion (at most N).
+
+    Returns:
+        (B, min(k, N)) int array.
+    """
+    from scipy.spatial.distance import cdist
+
+    a, b = x.reshape(len(x), -1), train_windows.reshape(len(train_windows), -1)
+    k = min(k, len(b))
+    out = []
+    for i in range(0, len(a), chunk):
+        d = cdist(a[i:i + chunk], b, "sqeuclidean")
+        idx = np.argpartition(d, k - 1, axis=1)[:, :k]
+        order = np.take_along_axis(d, idx, axis=1).argsort(axis=1)
+        out.append(np.take_along_axis(idx, order, axis=1))
+    return np.concatenate(out)
+
+
 def nearest_neighbour(x, mask, train_windows, chunk: int = 256) -> np.ndarray:
     """Complete each motion with the training window closest on the given entries (`nearest_window_indices`).
 
@@ -227,3 +231,58 @@ def nearest_neighbour(x, mask, train_windows, chunk: int = 256) -> np.ndarray:
     w = np.asarray(train_windows.detach().cpu().numpy() if hasattr(train_windows, "detach") else train_windows)
     fill = w[idx].astype(np.float64)
     return _finish(m, fill, single, x, fill_never=False)  # the window supplies never-given joints too
+
+
+def nearest_neighbour_shifted(x: np.ndarray, mask: np.ndarray, pool: np.ndarray, chunk: int = 256) -> np.ndarray:
+    """`nearest_neighbour` that also slides each candidate window on the ground.
+
+    For each motion, ``argmin over n`` of ``sum over given (t, j) of || x - (w_n + s) ||^2`` with
+    ``s = (s_x, 0, s_z)`` a horizontal shift (closed form: the mean horizontal offset over the given entries),
+    then the missing entries come from ``w_n + s``. Global positions need this: a test clip and a training clip
+    rarely stand on the same spot.
+
+    Args:
+        x: (B, T, J, 3); mask: (B, T, J) bool, True = given; pool: (N, T, J, 3).
+    Returns:
+        (B, T, J, 3) float32, given entries of ``x`` kept.
+    """
+    x = np.asarray(x, np.float64)
+    B, T, J, _ = x.shape
+    m = np.asarray(mask, bool).reshape(B, T * J).astype(np.float64)
+    xg = np.where(mask[..., None], x, 0.0).reshape(B, T * J, 3)
+    n_given = np.maximum(m.sum(axis=1), 1.0)
+    sx = xg.sum(axis=1)  # (B, 3): sums of the given coordinates
+    best_d, best_i, best_s = np.full(B, np.inf), np.zeros(B, np.int64), np.zeros((B, 3))
+    for i0 in range(0, len(pool), chunk):
+        w = pool[i0:i0 + chunk].reshape(-1, T * J, 3).astype(np.float64)  # (n, TJ, 3)
+        d = (w ** 2).sum(-1) @ m.T - 2 * np.einsum("njc,bjc->nb", w, xg)  # sum_m ||w||^2 - 2 x.w  (+ const)
+        sw = np.einsum("njc,bj->nbc", w, m)  # (n, B, 3) sums of w over given entries
+        shift = (sx[None] - sw) / n_given[None, :, None]
+        shift[..., 1] = 0.0
+        d -= n_given[None] * (shift ** 2).sum(-1)  # the optimal shift lowers the distance by N ||s||^2
+        k = d.argmin(axis=0)
+        dk = d[k, np.arange(B)]
+        better = dk < best_d
+        best_d[better], best_i[better] = dk[better], i0 + k[better]
+        best_s[better] = shift[k[better], np.flatnonzero(better)]
+    fill = pool[best_i].astype(np.float64) + best_s[:, None, None, :]
+    return np.where(mask[..., None], x, fill).astype(np.float32)
+
+
+def mean_offset(x, mask, representation: Representation) -> np.ndarray:
+    """The representation's base as a baseline: missing entries interpolated in time between each joint's given
+    frames, and each joint given at no frame hung from its parent at its mean offset (the training data's),
+    turned frame by frame with the body's heading (`Representation.encode`). The strong simple answer to limb
+    repair: a residual model that only returns its base scores exactly this.
+
+    Args:
+        x: (T, J, 3) or (B, T, J, 3); mask: (T, J) or (B, T, J) bool, True = given.
+        representation: a checkpoint's representation (``synth.representation``), fitted on its training data.
+    Returns:
+        Full series, shape and dtype of ``x``, given entries unchanged.
+    """
+    xf, m, single = _prepare(x, mask)
+    positions = np.where(m[..., None], xf, 0.0).astype(np.float32)
+    _, base, _ = representation.encode(positions, m)
+    fill = representation.decode(base, positions, m).astype(np.float64)
+    return _finish(m, fill, single, x, fill_never=False)

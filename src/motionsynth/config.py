@@ -60,10 +60,10 @@ class TrainConfig:
     label_dropout: float = 0.1  # share of windows trained without labels, so generation works unlabelled too
     rotate: bool = True  # random rotation about the vertical axis
     # Not in the paper: turn every window to face one way where its heading is first given
-    # (datasets.Representation.facing).
+    # (representation.Representation.facing).
     canonical_heading: bool = False
     # Not in the paper: a joint given at no frame starts from its mean offset to its parent, chained down from
-    # the nearest given ancestor, rather than from its mean offset to the root (datasets.Representation).
+    # the nearest given ancestor, rather than from its mean offset to the root (representation.Representation).
     attached_limbs: bool = False
     seed: int = 0
     log_every: int = 10
@@ -76,7 +76,7 @@ class TrainConfig:
     # The schedule follows ``steps``: a run resumed with a larger --steps goes back to the full rate until the
     # new last stretch.
     lr_decay_steps: int = 0
-    bf16: bool = False  # mixed precision on GPUs
+    bf16: bool = False  # bf16 mixed precision (autocast) on GPUs and CPUs
 
     def __post_init__(self) -> None:
         self.betas = tuple(self.betas)

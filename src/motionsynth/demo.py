@@ -20,7 +20,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
-import numpy as np
 
 from motionsynth.masks import describe_mask, parse_mask
 from motionsynth.motion import Motion

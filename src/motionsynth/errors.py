@@ -1,23 +1,55 @@
-"""The library's error types in one place, so the CLI can show them as one clear line."""
+"""Every error the library raises for a user's input, in one place and under one base class.
 
-from motionsynth.motion import MotionError
-from motionsynth.paths import DataRootError
-from motionsynth.skeleton import SkeletonError
-from motionsynth.formats.expmap import FormatError
-from motionsynth.masks import MaskError
-from motionsynth.render import RenderError
+`MotionsynthError` is what the CLI prints as one line (exit 2) and the web app answers with a 4xx; anything else
+is a bug. Each error also derives from the built-in type that callers have caught so far (ValueError, or
+FileNotFoundError for a missing data root). This module imports nothing, so that any module can use it and the
+CLI can catch it without importing torch.
+"""
 
 
-# Defined here rather than in checkpoint.py / synthesize.py (which re-export them) so that importing the error
-# list, as the CLI does for every command, does not import torch.
-class CheckpointError(ValueError):
+class MotionsynthError(Exception):
+    """Base of every error caused by what the user gave: a file, an argument, a checkpoint, a request."""
+
+
+class MotionError(MotionsynthError, ValueError):
+    """A motion's arrays are inconsistent or hold non-finite values."""
+
+
+class SkeletonError(MotionsynthError, ValueError):
+    """A skeleton definition is inconsistent (cyclic or missing parent, wrong sizes, unknown part)."""
+
+
+class FormatError(MotionsynthError, ValueError):
+    """A motion file is malformed; the message names the file and the line or frame."""
+
+
+class DataRootError(MotionsynthError, FileNotFoundError):
+    """No data root was given, or it does not hold the dataset asked for."""
+
+
+class DatasetError(MotionsynthError, ValueError):
+    """A dataset name, split or folder is not usable."""
+
+
+class MaskError(MotionsynthError, ValueError):
+    """A mask, mask spec or mask generator argument is malformed or does not fit the clip."""
+
+
+class CheckpointError(MotionsynthError, ValueError):
     """A checkpoint is missing, truncated, of an unknown version, or for another skeleton."""
 
 
-class SynthesisError(ValueError):
+class SynthesisError(MotionsynthError, ValueError):
     """A request the model cannot serve: wrong skeleton, unknown label, bad mask or length."""
 
 
-USER_ERRORS: tuple[type[Exception], ...] = (MotionError, SkeletonError, FormatError, DataRootError, MaskError,
-                                            RenderError, CheckpointError, SynthesisError, FileNotFoundError,
-                                            IsADirectoryError)
+class EvaluationError(MotionsynthError, ValueError):
+    """A protocol cannot run as asked: missing checkpoint or data, or a checkpoint of the wrong kind."""
+
+
+class RenderError(MotionsynthError, ValueError):
+    """A picture cannot be made: unknown output suffix, masks that do not fit the motions, bad layout."""
+
+
+#: What the CLI and the web app report as the user's error: ours, and files that are missing or are folders.
+USER_ERRORS: tuple[type[Exception], ...] = (MotionsynthError, FileNotFoundError, IsADirectoryError)

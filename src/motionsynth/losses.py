@@ -1,12 +1,19 @@
-"""The training losses of the two-branch CVAE, one function each, named as in DESIGN.md.
+"""The training losses of the two-branch CVAE, one function each, named as in DESIGN.md, and the two objectives
+that weigh them: `objective` (the generator's) and `critic_objective` (the discriminators' and classifier's).
 
 All reductions are means, so loss weights do not depend on batch size, window or joint count.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Any, Callable
+
 import torch
 import torch.nn.functional as F
+
+from motionsynth.config import TrainConfig
+from motionsynth.model import CVAE
 
 
 def gaussian_kl(mu_p: torch.Tensor, logvar_p: torch.Tensor, mu_q: torch.Tensor, logvar_q: torch.Tensor) -> torch.Tensor:
@@ -115,7 +122,7 @@ def speed_loss(output: torch.Tensor, target: torch.Tensor, missing: torch.Tensor
 
     The exact continuation of a motion is uncertain, its speed much less so (a walker keeps walking); an L1 on
     the values alone lets samples lose a little speed in every window, which compounds into a standstill when
-    windows are chained (measured: 18 % per window on the CPU model)."""
+    windows are chained."""
     B, K, T = output.shape
     speed = lambda y: (y[..., 1:] - y[..., :-1]).view(B, K // 3, 3, T - 1).norm(dim=2)  # (B, J, T-1)
     w = _joint_steps(missing)
@@ -164,3 +171,107 @@ def classifier_loss(logits: torch.Tensor, labels: torch.Tensor, count: torch.Ten
         return logits.sum() * 0.0
     total = F.cross_entropy(logits, labels, ignore_index=-1, reduction="sum")
     return total / (known.sum() if count is None else count.clamp(min=1.0))
+
+
+# ---------------------------------------------------------------------------------------------- the objective
+@dataclass
+class Critics:
+    """The networks that judge the generator: D scores the generative path's series, D_rec the reconstructive
+    path's (feature matching), C classifies actions (None when the data has no labels)."""
+
+    disc: Callable[..., torch.Tensor]
+    disc_rec: Callable[..., torch.Tensor]
+    classifier: Callable[..., torch.Tensor] | None = None
+
+
+#: Under DDP, turns per-rank counts into the global counts over the world size (see `Trainer.share`); in one
+#: process it returns None and each loss divides by its own batch's count.
+Share = Callable[[list[torch.Tensor]], "list[torch.Tensor] | None"]
+
+
+def _one_process(_: list[torch.Tensor]) -> None:
+    return None
+
+
+def completed(series: torch.Tensor, synthesised: torch.Tensor, m: torch.Tensor) -> torch.Tensor:
+    """The given entries of ``series`` (channel mask ``m``) with the synthesised ones elsewhere: what a
+    discriminator sees of a synthesis."""
+    return m * series + (1 - m) * synthesised
+
+
+def objective(out: dict[str, Any], batch: dict[str, Any], tc: TrainConfig,
+              space: Callable[[list[torch.Tensor]], list[torch.Tensor]], critics: Critics | None = None,
+              share: Share = _one_process) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+    """The generator's loss of one batch and its terms (DESIGN.md, "Training").
+
+    Args:
+        out: the CVAE's outputs (``rec``/``gen`` lists of (B, K, T_s) series, ``posterior``, ``prior``).
+        batch: ``series`` (B, K, T), ``mask`` (B, T, J), ``action`` / ``style`` (B,) or None.
+        tc: the loss weights and switches.
+        space: maps series to the space the appearance terms are measured in (positions, or the series).
+        critics: the discriminators and classifier, None without the adversarial terms.
+        share: global counts under DDP (see `Share`).
+    Returns:
+        (total, terms): the weighted sum and each unweighted term by name.
+    """
+    x, mask = batch["series"], batch["mask"]
+    m = CVAE.channel_mask(mask)
+    visible_ratio = mask.float().mean(dim=(1, 2))
+    logs: dict[str, torch.Tensor] = {}
+    target = space([x])[0]
+    rec_space = space(out["rec"])
+    gen_space = space(out["gen"]) if tc.two_branch else None
+    logs["app_rec"] = appearance_loss(rec_space, target)
+    logs["kl_rec"] = kl_reconstructive(out["posterior"], visible_ratio)
+    if tc.two_branch:
+        sums = share([downsample(m, o.shape[-1]).sum() for o in out["gen"]])
+        logs["app_gen"] = appearance_loss(gen_space, target, weight=m, weight_sums=sums)
+        logs["kl_gen"] = kl_generative(out["posterior"], out["prior"])
+    else:  # one-branch CVAE: z from the posterior only, the prior pulled towards it
+        logs["kl_gen"] = gaussian_kl(*out["posterior"], *out["prior"]).mean()
+    total = tc.w_appearance * (logs["app_rec"] + logs.get("app_gen", 0.0)) + tc.w_kl * (
+        logs["kl_rec"] + logs["kl_gen"])
+    if tc.w_velocity:
+        logs["vel_rec"] = velocity_loss(rec_space, target)
+        total = total + tc.w_velocity * logs["vel_rec"]
+        if tc.two_branch:
+            sums = share([velocity_weights(m, o.shape[-1]).sum() for o in out["gen"]])
+            logs["vel_gen"] = velocity_loss(gen_space, target, weight=m, weight_sums=sums)
+            total = total + tc.w_velocity * logs["vel_gen"]
+    if tc.w_speed:  # on the path that synthesises at inference (one branch: the posterior's)
+        synthesised = gen_space[-1] if tc.two_branch else rec_space[-1]
+        count = share([speed_pairs(1 - m)])
+        logs["speed_gen"] = speed_loss(synthesised, target, 1 - m, count=None if count is None else count[0])
+        total = total + tc.w_speed * logs["speed_gen"]
+    if critics is not None:
+        act, sty = batch["action"], batch["style"]
+        fake = completed(x, out["gen" if tc.two_branch else "rec"][-1], m)
+        logs["adv"] = lsgan_generator_loss(critics.disc(fake, act, sty))
+        logs["fm"] = feature_matching_loss(critics.disc_rec.features(out["rec"][-1], act, sty),
+                                           critics.disc_rec.features(x, act, sty))
+        total = total + tc.w_adversarial * logs["adv"] + tc.w_feature_matching * logs["fm"]
+        if critics.classifier is not None:
+            known = share([(batch["action"] >= 0).sum()])
+            logs["cls_g"] = classifier_loss(critics.classifier(fake), batch["action"],
+                                            count=None if known is None else known[0])
+            total = total + tc.w_classifier * logs["cls_g"]
+    return total, logs
+
+
+def critic_objective(out: dict[str, Any], batch: dict[str, Any], tc: TrainConfig, critics: Critics,
+                     share: Share = _one_process) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+    """The critics' loss of one batch: D and D_rec tell real series from (detached) syntheses, C learns the
+    actions of real series. Same arguments as `objective`."""
+    x, act, sty = batch["series"], batch["action"], batch["style"]
+    m = CVAE.channel_mask(batch["mask"])
+    fake = completed(x, out["gen" if tc.two_branch else "rec"][-1], m)
+    rec = completed(x, out["rec"][-1], m)
+    logs = {"d": lsgan_discriminator_loss(critics.disc(x, act, sty), critics.disc(fake.detach(), act, sty)),
+            "d_rec": lsgan_discriminator_loss(critics.disc_rec(x, act, sty), critics.disc_rec(rec.detach(), act, sty))}
+    total = logs["d"] + logs["d_rec"]
+    if critics.classifier is not None:
+        known = share([(batch["true_action"] >= 0).sum()])
+        logs["cls_real"] = classifier_loss(critics.classifier(x), batch["true_action"],
+                                           count=None if known is None else known[0])
+        total = total + logs["cls_real"]
+    return total, logs

@@ -387,11 +387,9 @@ class LatentBank:
     aggregate posterior, which generation from nothing draws z from instead of the conditional prior.
 
     Why: with nothing given the conditional prior is one Gaussian that must cover the codes of every window and
-    action, so most of its mass lies between them, where the decoder returns a slow, average pose (measured on
-    the step-5,000 CPU model of CMU: 7.9 mm/frame mean joint speed against 16.9 in the data; 14.4 from these
-    codes). A
-    mixture of the training windows' own posteriors is the prior the decoder was trained against (VampPrior,
-    Tomczak and Welling 2018, uses the same mixture with learnt pseudo-inputs).
+    action, so most of its mass lies between them, where the decoder returns a slow, average pose (README,
+    "Training"). A mixture of the training windows' own posteriors is the prior the decoder was trained
+    against (VampPrior, Tomczak and Welling 2018, uses the same mixture with learnt pseudo-inputs).
 
     Tensors: ``mu``, ``logvar`` (N, Z, T/8); ``action``, ``style`` (N,) label indices, -1 = none.
     """

@@ -12,11 +12,28 @@ from typing import Any
 
 import numpy as np
 
+from motionsynth.errors import MotionError
 from motionsynth.skeleton import Skeleton
 
+#: The frame rates a motion file may declare: a frame every 100 s up to 10 kHz (motion capture runs at 30-1000
+#: Hz). Anything outside is a corrupt header (``Frame Time: 1e-300``), not a motion.
+MIN_FPS, MAX_FPS = 0.01, 10_000.0
 
-class MotionError(ValueError):
-    """A motion's arrays are inconsistent or hold non-finite values."""
+
+def check_frame_rate(fps: object, where: str, error: type[Exception] = MotionError) -> float:
+    """``fps`` as a float if it is a finite number of frames per second within [MIN_FPS, MAX_FPS], else an
+    ``error`` (a `MotionError` by default; readers pass `FormatError`) whose message starts with ``where``, the
+    file and the line or field that gave the rate."""
+    if isinstance(fps, (bool, np.bool_)) or not isinstance(fps, (int, float, np.integer, np.floating)):
+        raise error(f"{where}: the frame rate must be a number of frames per second, got {fps!r}")
+    value = float(fps)
+    if not np.isfinite(value) or value <= 0:
+        raise error(f"{where}: the frame rate must be a positive number of frames per second, got {fps!r}")
+    if not MIN_FPS <= value <= MAX_FPS:
+        raise error(f"{where}: a frame rate of {value:g} fps is outside {MIN_FPS:g}-{MAX_FPS:g} fps; the file "
+                          "is corrupt or its frame rate is in other units")
+    return value
+
 
 
 @dataclass(eq=False)

@@ -5,12 +5,11 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from motionsynth.errors import DataRootError
+
 DATA_ENV = "MOTIONSYNTH_DATA"
 CACHE_ENV = "MOTIONSYNTH_CACHE"
 
-
-class DataRootError(FileNotFoundError):
-    """No data root was given, or it does not hold the dataset asked for."""
 
 
 def data_root(explicit: str | os.PathLike | None = None) -> Path:

@@ -22,6 +22,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from motionsynth.errors import RenderError
 from motionsynth.motion import Motion
 from motionsynth.skeleton import Skeleton, derive_parts
 
@@ -34,9 +35,6 @@ MAX_STRIP_POSES = 64
 #: Animations longer than this are cut (with a note in the returned `Rendered`) unless `max_frames` says more.
 DEFAULT_MAX_FRAMES = 900
 
-
-class RenderError(ValueError):
-    """A picture cannot be made: unknown output suffix, masks that do not fit the motions, bad layout."""
 
 
 @dataclass(frozen=True)

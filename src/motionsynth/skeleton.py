@@ -13,12 +13,11 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from motionsynth.errors import SkeletonError
+
 #: The body parts every skeleton must name, so that part masks work on all of them.
 BODY_PARTS = ("left_arm", "right_arm", "left_leg", "right_leg", "torso", "head", "upper_body", "lower_body")
 
-
-class SkeletonError(ValueError):
-    """A skeleton definition is inconsistent (cyclic or missing parent, wrong sizes, unknown part)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -40,41 +39,49 @@ class Skeleton:
     parts: Mapping[str, tuple[int, ...]] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "joint_names", tuple(str(n) for n in self.joint_names))
-        object.__setattr__(self, "parents", tuple(int(p) for p in self.parents))
-        offsets = np.asarray(self.offsets, dtype=np.float32)
+        who = f"skeleton {self.name!r}"
+        if isinstance(self.joint_names, (str, bytes)) or not _iterable(self.joint_names):
+            raise SkeletonError(f"{who}: joint_names must be a list of names, got {_kind(self.joint_names)}")
+        if isinstance(self.parents, (str, bytes)) or not _iterable(self.parents):
+            raise SkeletonError(f"{who}: parents must be a list of joint indices, got {_kind(self.parents)}")
+        names = tuple(self.joint_names)
+        bad = next((n for n in names if not isinstance(n, str)), _NONE)
+        if bad is not _NONE:
+            raise SkeletonError(f"{who}: joint names must be strings, got {_kind(bad)}")
+        object.__setattr__(self, "joint_names", tuple(str(n) for n in names))
+        object.__setattr__(self, "parents", tuple(_joint_index(p, f"{who}: parent of joint {j}")
+                                                  for j, p in enumerate(self.parents)))
+        try:
+            with np.errstate(over="ignore"):  # values beyond float32 become inf, refused below
+                offsets = np.asarray(self.offsets, dtype=np.float32)
+        except (TypeError, ValueError, OverflowError):
+            raise SkeletonError(f"{who}: offsets must be a (J, 3) table of numbers") from None
         object.__setattr__(self, "offsets", offsets)
-        object.__setattr__(self, "parts", {k: tuple(int(i) for i in v) for k, v in dict(self.parts).items()})
+        try:
+            parts = dict(self.parts)
+        except (TypeError, ValueError):
+            raise SkeletonError(f"{who}: parts must map part names to joint indices, got {_kind(self.parts)}") \
+                from None
+        checked = {}
+        for k, v in parts.items():
+            if not isinstance(k, str):
+                raise SkeletonError(f"{who}: part names must be strings, got {_kind(k)}")
+            if isinstance(v, (str, bytes)) or not _iterable(v):
+                raise SkeletonError(f"{who}: part {k!r} must list joint indices, got {_kind(v)}")
+            checked[k] = tuple(_joint_index(i, f"{who}: part {k!r}") for i in v)
+        object.__setattr__(self, "parts", checked)
         J = len(self.joint_names)
-        if J == 0:
-            raise SkeletonError(f"skeleton {self.name!r} has no joints")
-        if len(set(self.joint_names)) != J:
-            dup = sorted({n for n in self.joint_names if self.joint_names.count(n) > 1})
-            raise SkeletonError(f"skeleton {self.name!r}: duplicate joint names {dup}")
-        if len(self.parents) != J:
-            raise SkeletonError(f"skeleton {self.name!r}: {len(self.parents)} parents for {J} joints")
+        check_tree(self.joint_names, self.parents, who)
         if offsets.shape != (J, 3):
-            raise SkeletonError(f"skeleton {self.name!r}: offsets have shape {offsets.shape}, expected ({J}, 3)")
-        roots = [j for j, p in enumerate(self.parents) if p == -1]
-        if len(roots) != 1:
-            raise SkeletonError(f"skeleton {self.name!r}: expected exactly one root (parent -1), found {roots}")
-        for j, p in enumerate(self.parents):
-            if p != -1 and not 0 <= p < J:
-                raise SkeletonError(
-                    f"skeleton {self.name!r}: joint {j} ({self.joint_names[j]}) has missing parent index {p}"
-                )
-        for j in range(J):  # walk up from every joint; more than J steps means a cycle
-            k, steps = j, 0
-            while k != -1:
-                k, steps = self.parents[k], steps + 1
-                if steps > J:
-                    raise SkeletonError(
-                        f"skeleton {self.name!r}: cyclic parents through joint {j} ({self.joint_names[j]})"
-                    )
+            raise SkeletonError(f"{who}: offsets have shape {offsets.shape}, expected ({J}, 3)")
+        if not np.isfinite(offsets).all():
+            j = int(np.argwhere(~np.isfinite(offsets))[0, 0])
+            raise SkeletonError(f"{who}: the offset of joint {j} ({self.joint_names[j]}) holds NaN or infinite "
+                                "values")
         for part, idx in self.parts.items():
-            bad = [i for i in idx if not 0 <= i < J]
-            if bad:
-                raise SkeletonError(f"skeleton {self.name!r}: part {part!r} names joints {bad} outside 0..{J - 1}")
+            bad_idx = [i for i in idx if not 0 <= i < J]
+            if bad_idx:
+                raise SkeletonError(f"{who}: part {part!r} names joints {bad_idx[:10]} outside 0..{J - 1}")
 
     # ------------------------------------------------------------------ structure
     @property
@@ -163,18 +170,43 @@ class Skeleton:
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> "Skeleton":
+        """A skeleton from its record (:meth:`to_dict`, JSON types): every field is checked for its type before
+        anything is built from it. Raises `SkeletonError` naming the field."""
+        if not isinstance(d, Mapping):
+            raise SkeletonError(f"a skeleton record must be an object with name, joint_names, parents and offsets, "
+                                f"got {_kind(d)}")
         missing = {"name", "joint_names", "parents", "offsets"} - set(d)
         if missing:
             raise SkeletonError(f"skeleton record lacks {sorted(missing)}")
-        return cls(d["name"], d["joint_names"], d["parents"], np.asarray(d["offsets"], np.float32), d.get("parts", {}))
+        if not isinstance(d["name"], str):
+            raise SkeletonError(f"skeleton record: name must be a string, got {_kind(d['name'])}")
+        for key in ("joint_names", "parents", "offsets"):
+            if not isinstance(d[key], (list, tuple)):
+                raise SkeletonError(f"skeleton record: {key} must be a list, got {_kind(d[key])}")
+        for j, row in enumerate(d["offsets"]):
+            if not (isinstance(row, (list, tuple)) and len(row) == 3 and all(_is_number(v) for v in row)):
+                raise SkeletonError(f"skeleton record: offsets[{j}] must be 3 numbers, got {_short(row)}")
+        parts = d.get("parts", {})
+        if parts is None:
+            parts = {}
+        if not isinstance(parts, Mapping):
+            raise SkeletonError(f"skeleton record: parts must be an object of part name -> joint indices, got "
+                                f"{_kind(parts)}")
+        offsets = np.asarray(d["offsets"], np.float64).reshape(-1, 3) if d["offsets"] else np.zeros((0, 3))
+        with np.errstate(over="ignore"):  # beyond float32: inf, refused as non-finite
+            offsets = offsets.astype(np.float32)
+        return cls(d["name"], d["joint_names"], d["parents"], offsets, parts)
 
 
 def topological_order(parents: Sequence[int]) -> list[int]:
     """Indices of a parent list (-1 = a root) ordered so that every parent comes before its children: breadth
     first from the roots, children in index order."""
+    children: dict[int, list[int]] = {}
+    for c, p in enumerate(parents):
+        children.setdefault(p, []).append(c)
     order = [j for j, p in enumerate(parents) if p < 0]
     for j in order:  # the list grows while it is walked
-        order.extend(c for c, p in enumerate(parents) if p == j)
+        order.extend(children.get(j, ()))
     return order
 
 
@@ -195,6 +227,7 @@ def derive_parts(joint_names: Sequence[str], parents: Sequence[int]) -> dict[str
     legs hang from and everything above them up to the root (``Hips`` and a ``joint_Root`` above it);
     upper_body is every other joint.
     """
+    check_tree(joint_names, parents)  # before anything is derived from them
     J = len(joint_names)
 
     def tokens(name: str) -> list[str]:
@@ -233,11 +266,9 @@ def derive_parts(joint_names: Sequence[str], parents: Sequence[int]) -> dict[str
         if p >= 0:
             children[p].append(j)
     root = list(parents).index(-1)
-    order, frontier = [], [root]
-    while frontier:
-        j = frontier.pop(0)
-        order.append(j)
-        frontier.extend(children[j])
+    order = [root]
+    for j in order:  # breadth first; the list grows while it is walked
+        order.extend(children[j])
 
     label = ["torso"] * J
     for j in order:  # parents first, so chains below a limb inherit it all the way down
@@ -266,3 +297,84 @@ def derive_parts(joint_names: Sequence[str], parents: Sequence[int]) -> dict[str
 
 _CMU_LIKE_WORDS = {"hipjoint", "femur", "tibia", "foot", "toes", "clavicle", "humerus", "radius", "wrist", "hand",
                    "fingers", "thumb", "hip", "knee", "ankle", "toe", "shoulder", "elbow"}
+
+
+def check_tree(joint_names: Sequence[str], parents: Sequence[int], who: str = "skeleton") -> None:
+    """Raise `SkeletonError` (starting with ``who``) unless the names are unique and the parents form one tree:
+    as many parents as names, each -1 (exactly one root) or the index of another joint, and no cycle."""
+    J = len(joint_names)
+    if J == 0:
+        raise SkeletonError(f"{who} has no joints")
+    if len(set(joint_names)) != J:
+        seen: set[str] = set()
+        dup = sorted({n for n in joint_names if n in seen or seen.add(n)})  # type: ignore[func-returns-value]
+        raise SkeletonError(f"{who}: duplicate joint names {dup[:10]}")
+    if len(parents) != J:
+        raise SkeletonError(f"{who}: {len(parents)} parents for {J} joints")
+    roots = [j for j, p in enumerate(parents) if p == -1]
+    if len(roots) != 1:
+        raise SkeletonError(f"{who}: expected exactly one root (parent -1), found {roots[:10]}")
+    for j, p in enumerate(parents):
+        if p != -1 and not 0 <= p < J:
+            raise SkeletonError(f"{who}: joint {j} ({joint_names[j]}) has missing parent index {p}")
+    reaches_root = [False] * J  # walk up from every joint, marking the chains that end at the root: O(J)
+    for j in range(J):
+        chain, on_chain, k = [], set(), j
+        while k != -1 and not reaches_root[k]:
+            if k in on_chain:
+                raise SkeletonError(f"{who}: cyclic parents through joint {j} ({joint_names[j]})")
+            chain.append(k)
+            on_chain.add(k)
+            k = parents[k]
+        for c in chain:
+            reaches_root[c] = True
+
+
+# ---------------------------------------------------------------------------------------------- validation helpers
+_NONE = object()
+
+
+def _iterable(x: object) -> bool:
+    try:
+        iter(x)  # type: ignore[call-overload]
+    except TypeError:
+        return False
+    return True
+
+
+def _is_number(x: object) -> bool:
+    """A real number that fits a float (JSON's integers have no bound; 10**400 is no coordinate)."""
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, float, np.integer, np.floating)):
+        return False
+    return not isinstance(x, int) or abs(x) < 2**1023
+
+
+def _joint_index(x: object, where: str) -> int:
+    """A joint index (-1 allowed) from an int, or from a float that is a whole number; else `SkeletonError`."""
+    if isinstance(x, (int, np.integer)) and not isinstance(x, (bool, np.bool_)):
+        return int(x)
+    if isinstance(x, (float, np.floating)) and np.isfinite(x) and float(x).is_integer():
+        return int(x)
+    raise SkeletonError(f"{where}: joint indices must be whole numbers, got {_kind(x)}")
+
+
+def _kind(x: object) -> str:
+    """What a JSON value is, for messages: ``null``, ``a list``, ``the string 'x'``, ``the number 3``."""
+    if x is None:
+        return "null"
+    if isinstance(x, str):
+        return f"the string {_short(x)}"
+    if isinstance(x, (bool, np.bool_)):
+        return f"the boolean {str(bool(x)).lower()}"
+    if _is_number(x):
+        return f"the number {_short(x)}"
+    if isinstance(x, (list, tuple)):
+        return f"a list ({len(x)} items)"
+    if isinstance(x, Mapping):
+        return "an object"
+    return f"a {type(x).__name__}"
+
+
+def _short(x: object, n: int = 40) -> str:
+    text = repr(x)
+    return text if len(text) <= n else text[: n - 3] + "..."

@@ -25,7 +25,7 @@ import torch
 
 from motionsynth import checkpoint as ckpt
 from motionsynth.config import Config
-from motionsynth.datasets import Representation
+from motionsynth.representation import Representation
 from motionsynth.errors import CheckpointError, SynthesisError
 from motionsynth.masks import MaskSpec, parse_mask, validate_mask
 from motionsynth.model import CVAE, LatentBank
@@ -56,13 +56,9 @@ class Synthesizer:
     record: dict
     device: torch.device = torch.device("cpu")
     context: int = 16  # frames of the previous window that condition the next one
-    # Frames at each end of a window that are not kept where another window can redo them: a window's first
-    # and last few frames are its least certain (a convolutional decoder sees only one side there; measured on
-    # the CPU model, generated frames near the ends jitter 5-10x more than mid-window ones), and the next
-    # window must not be conditioned on them. The next window cross-fades from the old draft of these frames to
-    # its own, so a longer margin also spreads the hand-over: at window // 4 (16 frames) rather than // 8 the
-    # median seam jump of 60 s of generated walking fell from 3.5x to 2.4x the clip's median frame-to-frame
-    # change (a CPU model trained with the speed loss; the test's limit is 3x). None = window // 4.
+    # Frames at each end of a window that another window redoes: a convolutional decoder sees only one side
+    # there, so they are its least certain and must not condition the next window, which cross-fades from them
+    # to its own (a longer margin spreads the hand-over; README, "Training"). None = window // 4.
     margin: int | None = None
     # Posterior codes of training windows (see `LatentBank`): a window with nothing known (such as the first
     # window of a generation) draws z from them, not from the conditional prior. None (older checkpoints) = the
@@ -201,6 +197,71 @@ class Synthesizer:
         return self.complete(empty, np.zeros((frames, self.skeleton.num_joints), bool), action=action,
                              style=style, samples=samples, seed=seed, **kw)
 
+    # ------------------------------------------------------------------ many windows at once
+    def complete_batch(self, positions: np.ndarray, mask: np.ndarray, samples: int = 1, seed: int = 0,
+                       action: np.ndarray | int | None = None, style: np.ndarray | int | None = None,
+                       temperature: float = 1.0) -> np.ndarray:
+        """K samples for each of B windows in one network call: window b's sample k equals
+        ``complete(positions[b], mask[b], samples=K, seed=seed)[k]`` (same noise, same padding, same latent-bank
+        draws), so figures measured in batches are what a user of `complete` gets.
+
+        Args:
+            positions: (B, T, J, 3) metres at the model's rate, T <= ``window``; missing entries are not read.
+            mask: (B, T, J) or (T, J) bool, True = given (a (T, J) mask applies to every window).
+            samples: K.
+            seed: the noise seed (every window uses the noise of ``complete(seed=seed)``).
+            action, style: label indices (into ``actions`` / ``styles``), one per window ((B,) ints) or one for
+                all; -1 or None = unlabelled.
+            temperature: scale of the prior's noise.
+        Returns:
+            (B, K, T, J, 3) float32, given entries equal to ``positions``.
+        Raises:
+            SynthesisError: T is longer than the model's window.
+        """
+        positions = np.asarray(positions, np.float32)
+        B, T, J, _ = positions.shape
+        W, K = self.window, int(samples)
+        if T > W:
+            raise SynthesisError(f"complete_batch handles windows up to the model's {W} frames, got {T}")
+        mask = np.broadcast_to(np.asarray(mask, bool), (B, T, J))
+        pos = np.zeros((B, W, J, 3), np.float32)
+        msk = np.zeros((B, W, J), bool)
+        # Where `complete` pads a request (its first frame not wholly given), the request starts that far in.
+        lead = np.array([self._plan(m)[0] for m in mask])
+        for b in range(B):
+            pos[b, lead[b]:lead[b] + T] = np.where(mask[b, ..., None], positions[b], 0.0)
+            msk[b, lead[b]:lead[b] + T] = mask[b]
+        series, base, model_mask = self.representation.encode(pos, msk)
+        rep = lambda a: np.repeat(a, K, axis=0)  # window-major: row b*K + k is sample k of window b
+        gen = torch.Generator(device="cpu").manual_seed(int(seed))
+        noise = torch.randn((K, self.model.cfg.latent_channels, W // 8), generator=gen).repeat(B, 1, 1)
+
+        def labels(x) -> torch.Tensor:
+            v = np.full(B, -1 if x is None else x, np.int64) if np.ndim(x) == 0 else np.asarray(x, np.int64)
+            return torch.from_numpy(np.repeat(v, K)).to(self.device)
+
+        act, sty = labels(action), labels(style)
+        args = [torch.from_numpy(rep(series)), torch.from_numpy(rep(model_mask)), act, sty, noise, temperature,
+                torch.from_numpy(rep(base))]
+        # Windows with nothing given draw z from the latent bank as `complete` does: the bank's indices come from
+        # the generator's state after the noise.
+        after_noise = gen.get_state()
+        priors = [self._bank_prior(msk[b], K, int(act[b * K]), int(sty[b * K]),
+                                   torch.Generator().set_state(after_noise)) for b in range(B)]
+        banked = np.array([p is not None for p in priors])
+        with torch.no_grad():
+            out = np.empty((B * K,) + tuple(series.shape[1:]), np.float32)
+            for use_bank in (False, True):
+                rows = np.flatnonzero(np.repeat(banked == use_bank, K))
+                if not len(rows):
+                    continue
+                drawn = [p for p in priors if p is not None]
+                prior = tuple(torch.cat(parts) for parts in zip(*drawn)) if use_bank else None
+                out[rows] = self._sample(*[a[rows] if torch.is_tensor(a) else a for a in args], prior)
+        full = self.representation.decode(out, rep(pos), rep(msk)).reshape(B, K, W, J, 3)
+        decoded = np.stack([full[b, :, lead[b]:lead[b] + T] for b in range(B)])
+        return np.where(mask[:, None, ..., None], positions[:, None], decoded).astype(np.float32)
+
     # ------------------------------------------------------------------ internals
     def _positions(self, motion: Motion | np.ndarray) -> tuple[np.ndarray, dict[str, str]]:
         if isinstance(motion, Motion):
@@ -243,7 +304,8 @@ class Synthesizer:
         return names.index(name)
 
     @property
-    def _margin(self) -> int:
+    def margin_frames(self) -> int:
+        """The frames each window hands over to the next (``margin`` resolved: window // 4 by default)."""
         W = self.window
         margin = self.window // 4 if self.margin is None else int(self.margin)
         return max(0, min(margin, (W - self.context) // 2 - 1))
@@ -259,7 +321,7 @@ class Synthesizer:
         that lie at least ``margin`` frames before its end, and re-synthesises the ``margin`` frames after them,
         cross-fading from window i's draft of those frames to its own.
         """
-        W, C, M = self.window, self.context, self._margin
+        W, C, M = self.window, self.context, self.margin_frames
         T = mask.shape[0]
         edge = min(W // 8, M)
         lead = edge if not mask[0].all() else 0
@@ -285,13 +347,13 @@ class Synthesizer:
         T = np.asarray(mask).shape[0]
         # Window i + 1 changes nothing before window i's margin (it may start earlier than s + W - C - M: the
         # last window is placed to end with the clip).
-        b = np.array([s + self.window - self._margin - lead for s in starts[:-1]], dtype=np.int64)
+        b = np.array([s + self.window - self.margin_frames - lead for s in starts[:-1]], dtype=np.int64)
         return b[(b > 0) & (b < T)]
 
     @torch.no_grad()
     def _windowed(self, positions: np.ndarray, mask: np.ndarray, action: int, style: int, K: int,
                   seed: int | None, temperature: float, progress, cancel) -> np.ndarray:
-        W, T, J, M = self.window, positions.shape[0], self.skeleton.num_joints, self._margin
+        W, T, J, M = self.window, positions.shape[0], self.skeleton.num_joints, self.margin_frames
         lead, trail, starts = self._plan(mask)
         T_pad = lead + T + trail
         pos = np.zeros((T_pad, J, 3), np.float32)
@@ -344,8 +406,7 @@ class Synthesizer:
         before the given frames) draws z from the posterior codes of real windows with the requested labels:
         the conditional prior of an empty window is one wide Gaussian whose samples decode to a slow, average
         pose (see `LatentBank`). Windows with known frames keep the conditional prior: drawn from the bank too,
-        their motion did not follow on from those frames (median hand-over jump 3.4x the clip's median
-        elsewhere, against 1.7x, on 60 s of generated walking at step 6,000 of the shipped CMU run)."""
+        their motion would not follow on from those frames (README, "Training")."""
         if self.latents is None or known.any():
             return None
         return tuple(t.to(self.device) for t in self.latents.draw(K, action, style, generator=generator))
@@ -360,15 +421,19 @@ class Synthesizer:
 
 def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu") -> Synthesizer:
     """A synthesiser from a checkpoint folder (or run folder, or ``model.safetensors``); default: the shipped
-    CMU-Mocap model. Also accepts the name of a shipped model (``"cmu"``, ``"bandai"``)."""
-    if checkpoint is None or str(checkpoint) in SHIPPED:
-        name = DEFAULT if checkpoint is None else str(checkpoint)
+    CMU-Mocap model. Also accepts the name of a shipped model (``"cmu"``, ``"bandai"``) or of another folder in
+    the package's ``checkpoints``."""
+    name = DEFAULT if checkpoint is None else str(checkpoint)
+    if name in SHIPPED:
         checkpoint = SHIPPED[name]
         if not (checkpoint / ckpt.MODEL_FILE).is_file():
             raise CheckpointError(f"the shipped {name!r} checkpoint is missing from {checkpoint}; "
                                        "reinstall motionsynth or pass --checkpoint")
+    elif name and Path(name).name == name and (_CHECKPOINTS / name).is_dir():  # packaged, not in SHIPPED yet
+        checkpoint = _CHECKPOINTS / name
     folder = ckpt.resolve(checkpoint)
     record = ckpt.load_record(folder)
+    ckpt.validate_synthesis_record(record, folder)  # types, sizes and finite values, before anything is built
     try:
         cfg = Config.from_dict(record["config"])
         skeleton = Skeleton.from_dict(record["skeleton"])

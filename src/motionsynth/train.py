@@ -1,15 +1,16 @@
-"""Training the two-branch CVAE: data, the step, validation, checkpoints that resume exactly, and DDP.
+"""Training the two-branch CVAE: data, one step, validation, checkpoints that resume exactly, and DDP.
 
-Reads top to bottom: ``prepare_data`` -> ``Trainer`` (networks, optimisers, ``train_step``, ``validate``,
-``save``/``resume``) -> ``train`` (the loop). Under ``torchrun`` every rank builds the same global batch from the
-same random stream and keeps its own slice of it, so N processes with batch B/N reproduce one process with
-batch B; gradients are averaged by DistributedDataParallel, and rank 0 alone writes checkpoints and logs.
+Reads top to bottom: ``prepare_data`` -> ``Trainer`` (networks, optimisers, random streams, ``train_step``, whose
+losses are `losses.objective`) -> ``validate`` -> the latent bank -> checkpoints (``save`` / ``resume``) ->
+``train`` (the loop). Under ``torchrun`` every rank builds the same global batch from the same random stream and
+keeps its own slice of it, so N processes with batch B/N reproduce one process with batch B; gradients are
+averaged by DistributedDataParallel, and rank 0 alone writes checkpoints and logs.
 """
 
 from __future__ import annotations
 
+import copy
 import json
-import math
 import os
 import time
 from contextlib import nullcontext
@@ -25,10 +26,10 @@ from torch.nn.parallel import DistributedDataParallel as DDP
 from motionsynth import checkpoint as ckpt
 from motionsynth import losses as L
 from motionsynth.config import Config
-from motionsynth.datasets import (DATASET_FPS, Representation, WindowDataset, collect_labels,
-                                  dataset_name, load_clips)
+from motionsynth.datasets import DATASET_FPS, WindowDataset, collect_labels, dataset_name, load_clips
 from motionsynth.masks import MaskSampler
 from motionsynth.model import CVAE, ActionClassifier, Discriminator, LatentBank
+from motionsynth.representation import Representation
 
 # Validation tasks: (name, mask spec, frames scored (None = every missing entry), baseline).
 # Frame counts are for the model's window; "predict" scores the 25 frames after 10 given ones.
@@ -40,7 +41,7 @@ VALIDATION_TASKS = (
     ("random 50%", "random:0.5:seed=0", None, "linear_interpolation"),
 )
 
-# The latent bank every checkpoint carries (`Trainer.latent_bank`): codes per (action, style) pair, the pool of
+# The latent bank every checkpoint carries (`latent_bank`): codes per (action, style) pair, the pool of
 # training windows they are found in, and that pool's random seed.
 LATENT_BANK = {"per_label": 32, "pool": 2048, "seed": 0}
 
@@ -74,6 +75,8 @@ def prepare_data(cfg: Config, data_root: str | Path | None = None, verbose: bool
 
 
 def resolve_fps(cfg: Config) -> Config:
+    """A copy of ``cfg`` at the frame rate its dataset is used at (`datasets.DATASET_FPS`; others keep theirs)."""
+    cfg = copy.deepcopy(cfg)
     cfg.fps = DATASET_FPS.get(dataset_name(cfg.data), cfg.fps)
     return cfg
 
@@ -104,26 +107,27 @@ def init_distributed() -> Dist:
 
 # ------------------------------------------------------------------------------------------------ trainer
 class Trainer:
-    """Networks, optimisers and random streams of one training run."""
+    """Networks, optimisers and random streams of one training run, and its step."""
 
     def __init__(self, cfg: Config, data: Data, device: torch.device | str = "cpu", ddp: Dist | None = None):
+        cfg = copy.deepcopy(cfg)  # the sizes the data decides are filled in below, never in the caller's config
         self.cfg, self.data, self.device = cfg, data, torch.device(device)
         self.ddp = ddp or Dist()
         if cfg.train.batch_size % self.ddp.world:
             raise ValueError(f"batch size {cfg.train.batch_size} does not split over {self.ddp.world} processes")
-        mc = cfg.model
+        mc, tc = cfg.model, cfg.train
         mc.num_joints = data.train.skeleton.num_joints
         mc.num_actions = len(data.labels.get("action", []))
         mc.num_styles = len(data.labels.get("style", []))
-        torch.manual_seed(cfg.train.seed)  # identical initial weights on every rank
+        torch.manual_seed(tc.seed)  # identical initial weights on every rank
         self.model = CVAE(mc).to(self.device)
-        self.adversarial = cfg.train.w_adversarial > 0
+        self.adversarial = tc.w_adversarial > 0
         self.disc = Discriminator(mc).to(self.device) if self.adversarial else None
         self.disc_rec = Discriminator(mc).to(self.device) if self.adversarial else None
-        self.classifier = ActionClassifier(mc, mc.num_actions).to(self.device) if mc.num_actions and self.adversarial else None
-        tc = cfg.train
+        self.classifier = (ActionClassifier(mc, mc.num_actions).to(self.device)
+                           if mc.num_actions and self.adversarial else None)
         self.opt_g = torch.optim.Adam(self.model.parameters(), lr=tc.lr, betas=tc.betas)
-        d_params = [p for m in (self.disc, self.disc_rec, self.classifier) if m is not None for p in m.parameters()]
+        d_params = [p for m in self.critic_modules for p in m.parameters()]
         self.opt_d = torch.optim.Adam(d_params, lr=tc.lr, betas=tc.betas) if d_params else None
         self.step = 0
         self.rng = np.random.default_rng(tc.seed)  # windows, masks, label dropout: the data position
@@ -131,20 +135,28 @@ class Trainer:
         self.masks = MaskSampler(rng=self.rng)
         self.history: list[dict[str, float]] = []
         self.lineage: dict[str, Any] | None = None  # the run this one was initialised from (`train`'s init_from)
-        self._bank_cache: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # see `_bank_windows`
+        norm = data.representation.normalizer
+        self._mean, self._scale = (torch.from_numpy(a).to(self.device) for a in (norm.mean, norm.scale))
         if self.ddp.world > 1:
             ids = [self.ddp.local_rank] if self.device.type == "cuda" else None
             self.model_ddp = DDP(self.model, device_ids=ids)
-            self.d_ddp = [DDP(m, device_ids=ids) for m in (self.disc, self.disc_rec, self.classifier) if m is not None]
+            wrapped = [DDP(m, device_ids=ids) for m in self.critic_modules]
         else:
-            self.model_ddp, self.d_ddp = self.model, [m for m in (self.disc, self.disc_rec, self.classifier) if m is not None]
+            self.model_ddp, wrapped = self.model, list(self.critic_modules)
+        # The generator's loss reads the critics themselves (D_rec's features are not a DDP forward); their own
+        # step runs through DDP so that their gradients are averaged.
+        self.critics = L.Critics(self.disc, self.disc_rec, self.classifier) if self.adversarial else None
+        self.critics_ddp = L.Critics(*wrapped) if self.adversarial else None
+
+    @property
+    def critic_modules(self) -> list[torch.nn.Module]:
+        return [m for m in (self.disc, self.disc_rec, self.classifier) if m is not None]
 
     # -------------------------------------------------------------------------------- batches
     def encode(self, positions: np.ndarray, mask: np.ndarray, keep_missing: bool = False
                ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Series, base and model mask as tensors on the device (see `Representation.encode`)."""
-        series, base, model_mask = self.data.representation.encode(positions, mask, keep_missing)
-        return tuple(torch.from_numpy(a).to(self.device) for a in (series, base, model_mask))
+        return _encode(self.data.representation, positions, mask, self.device, keep_missing)
 
     def next_batch(self) -> dict[str, Any]:
         """This rank's slice of the next global batch (same stream on every rank)."""
@@ -179,11 +191,10 @@ class Trainer:
         unit = self.cfg.train.appearance_unit_m
         if not unit:
             return series
-        norm = self.data.representation.normalizer
-        mean, scale = (torch.from_numpy(a).to(self.device) for a in (norm.mean, norm.scale))
-        return [L.series_to_positions(s, mean, scale, self.data.representation.root) / unit for s in series]
+        root = self.data.representation.root
+        return [L.series_to_positions(s, self._mean, self._scale, root) / unit for s in series]
 
-    def _world_share(self, local: list[torch.Tensor]) -> list[torch.Tensor] | None:
+    def share(self, local: list[torch.Tensor]) -> list[torch.Tensor] | None:
         """Under DDP, the global sums of per-rank counts divided by the world size (None in one process).
 
         Losses averaged over a data-dependent number of entries (given entries, known labels) divide by this
@@ -196,74 +207,25 @@ class Trainer:
         return list(sums / self.ddp.world)
 
     def train_step(self, batch: dict[str, Any]) -> dict[str, float]:
+        """One optimisation step of the generator, then of the critics; returns every loss term (and
+        ``total``) averaged over the ranks."""
         tc = self.cfg.train
         self.model.train()
-        x, mask = batch["series"], batch["mask"]
-        m = CVAE.channel_mask(mask)
-        autocast = (torch.autocast("cuda", dtype=torch.bfloat16) if tc.bf16 and self.device.type == "cuda"
-                    else nullcontext())
+        # bf16 on CPUs too: AMX / AVX-512 bf16 units run its matrix products several times faster than float32
+        autocast = torch.autocast(self.device.type, dtype=torch.bfloat16) if tc.bf16 else nullcontext()
         with autocast:
-            out = self.model_ddp(x, mask, batch["action"], batch["style"], two_branch=tc.two_branch,
-                                 noise=batch["noise"], base=batch["base"])
-            visible_ratio = mask.float().mean(dim=(1, 2))
-            logs: dict[str, torch.Tensor] = {}
-            target = self.appearance_space([x])[0]
-            rec_space = self.appearance_space(out["rec"])
-            gen_space = self.appearance_space(out["gen"]) if tc.two_branch else None
-            logs["app_rec"] = L.appearance_loss(rec_space, target)
-            logs["kl_rec"] = L.kl_reconstructive(out["posterior"], visible_ratio)
-            if tc.two_branch:
-                sums = self._world_share([L.downsample(m, o.shape[-1]).sum() for o in out["gen"]])
-                logs["app_gen"] = L.appearance_loss(gen_space, target, weight=m, weight_sums=sums)
-                logs["kl_gen"] = L.kl_generative(out["posterior"], out["prior"])
-                fake = m * x + (1 - m) * out["gen"][-1]
-            else:  # one-branch CVAE: z from the posterior only, the prior pulled towards it
-                logs["kl_gen"] = L.gaussian_kl(*out["posterior"], *out["prior"]).mean()
-                fake = m * x + (1 - m) * out["rec"][-1]
-            total = tc.w_appearance * (logs["app_rec"] + logs.get("app_gen", 0.0)) + tc.w_kl * (
-                logs["kl_rec"] + logs["kl_gen"])
-            if tc.w_velocity:
-                logs["vel_rec"] = L.velocity_loss(rec_space, target)
-                total = total + tc.w_velocity * logs["vel_rec"]
-                if tc.two_branch:
-                    sums = self._world_share([L.velocity_weights(m, o.shape[-1]).sum() for o in out["gen"]])
-                    logs["vel_gen"] = L.velocity_loss(gen_space, target, weight=m, weight_sums=sums)
-                    total = total + tc.w_velocity * logs["vel_gen"]
-            if tc.w_speed:  # on the path that synthesises at inference (one branch: the posterior's)
-                synthesised = gen_space[-1] if tc.two_branch else rec_space[-1]
-                count = self._world_share([L.speed_pairs(1 - m)])
-                logs["speed_gen"] = L.speed_loss(synthesised, target, 1 - m, count=None if count is None else count[0])
-                total = total + tc.w_speed * logs["speed_gen"]
-            if self.adversarial:
-                act, sty = batch["action"], batch["style"]
-                logs["adv"] = L.lsgan_generator_loss(self.disc(fake, act, sty))
-                logs["fm"] = L.feature_matching_loss(self.disc_rec.features(out["rec"][-1], act, sty),
-                                                     self.disc_rec.features(x, act, sty))
-                total = total + tc.w_adversarial * logs["adv"] + tc.w_feature_matching * logs["fm"]
-                if self.classifier is not None:
-                    known = self._world_share([(batch["action"] >= 0).sum()])
-                    logs["cls_g"] = L.classifier_loss(self.classifier(fake), batch["action"],
-                                                      count=None if known is None else known[0])
-                    total = total + tc.w_classifier * logs["cls_g"]
+            out = self.model_ddp(batch["series"], batch["mask"], batch["action"], batch["style"],
+                                 two_branch=tc.two_branch, noise=batch["noise"], base=batch["base"])
+            total, logs = L.objective(out, batch, tc, self.appearance_space, self.critics, self.share)
         self._set_learning_rate()
         self.opt_g.zero_grad(set_to_none=True)
         total.backward()
         torch.nn.utils.clip_grad_norm_(self.model.parameters(), tc.grad_clip)
         self.opt_g.step()
-
         if self.adversarial:
             with autocast:
-                act, sty = batch["action"], batch["style"]
-                disc, disc_rec = self.d_ddp[0], self.d_ddp[1]
-                rec = m * x + (1 - m) * out["rec"][-1]
-                logs["d"] = L.lsgan_discriminator_loss(disc(x, act, sty), disc(fake.detach(), act, sty))
-                logs["d_rec"] = L.lsgan_discriminator_loss(disc_rec(x, act, sty), disc_rec(rec.detach(), act, sty))
-                d_total = logs["d"] + logs["d_rec"]
-                if self.classifier is not None:
-                    known = self._world_share([(batch["true_action"] >= 0).sum()])
-                    logs["cls_real"] = L.classifier_loss(self.d_ddp[2](x), batch["true_action"],
-                                                         count=None if known is None else known[0])
-                    d_total = d_total + logs["cls_real"]
+                d_total, d_logs = L.critic_objective(out, batch, tc, self.critics_ddp, self.share)
+            logs.update(d_logs)
             self.opt_d.zero_grad(set_to_none=True)
             d_total.backward()
             self.opt_d.step()
@@ -287,103 +249,9 @@ class Trainer:
                 for group in opt.param_groups:
                     group["lr"] = lr
 
-    # -------------------------------------------------------------------------------- validation
-    @torch.no_grad()
-    def validate(self, max_windows: int | None = None) -> dict[str, dict[str, float]]:
-        """MPJPE (mm) on the missing entries of fixed test windows, for every task of VALIDATION_TASKS, next to
-        its baseline on the same windows and masks. ``model_mm`` scores one sample per window (seeded, as a user
-        gets with ``samples=1, seed=0``), ``prior_mean_mm`` the synthesis at the prior's mean (temperature 0)."""
-        from motionsynth import baselines
-        from motionsynth.masks import parse_mask
-
-        self.model.eval()
-        n = max_windows or self.cfg.train.val_windows
-        windows, _ = self.data.test.sliding_windows(stride=self.cfg.model.window // 2)
-        pick = np.linspace(0, len(windows) - 1, min(n, len(windows))).round().astype(int)
-        windows = windows[pick]
-        skel = self.data.test.skeleton
-        results = {}
-        gen = torch.Generator(device=self.device).manual_seed(0)
-        for name, spec, frames, baseline in VALIDATION_TASKS:
-            mask = np.stack([parse_mask(spec, self.cfg.model.window, skel) for _ in windows])
-            pred: dict[float, list[np.ndarray]] = {1.0: [], 0.0: []}
-            for i in range(0, len(windows), 64):
-                w, mk = windows[i : i + 64], mask[i : i + 64]
-                series, base, model_mask = self.encode(w, mk)
-                eps = torch.randn((len(w), self.cfg.model.latent_channels, self.cfg.model.window // 8),
-                                  generator=gen, device=self.device)
-                for temperature, out in pred.items():
-                    y = self.model.sample(series, model_mask, base=base, temperature=temperature, noise=eps)
-                    out.append(self.data.representation.decode(y.cpu().numpy(), w, mk))
-            base = getattr(baselines, baseline)(windows, mask)
-            score = ~mask
-            if frames is not None:
-                keep = np.zeros_like(score)
-                keep[:, frames] = True
-                score = score & keep
-            err = lambda p: float(np.linalg.norm(p - windows, axis=-1)[score].mean() * 1000.0)
-            results[name] = {"model_mm": err(np.concatenate(pred[1.0])), "prior_mean_mm": err(np.concatenate(pred[0.0])),
-                             f"{baseline}_mm": err(base), "windows": len(windows)}
-        self.model.train()
-        return results
-
-    # -------------------------------------------------------------------------------- checkpoints
-    def record(self) -> dict[str, Any]:
-        return {
-            "config": self.cfg.to_dict(),
-            "skeleton": self.data.train.skeleton.to_dict(),
-            "representation": self.data.representation.to_dict(),
-            "labels": self.data.labels,
-            "fps": self.cfg.fps,
-            "window": self.cfg.model.window,
-            "step": self.step,
-            "code_revision": ckpt.code_revision(),
-            "data": self.cfg.data,
-            **({"initialised_from": self.lineage} if self.lineage else {}),
-        }
-
-    def _bank_windows(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The training windows the latent bank encodes, drawn once per trainer (the same at every checkpoint):
-        up to ``LATENT_BANK["per_label"]`` for every (action, style) pair found among ``LATENT_BANK["pool"]``
-        windows of their own random stream (the training stream is left alone). (N, T, J, 3) positions, (N,)
-        action and (N,) style indices."""
-        if self._bank_cache is None:
-            pool = LATENT_BANK["pool"]
-            rng = np.random.default_rng(LATENT_BANK["seed"])
-            positions, labels = self.data.train.sample(pool, rng, rotate=self.cfg.train.rotate)
-            action = labels.get("action", np.full(pool, -1))
-            style = labels.get("style", np.full(pool, -1))
-            keep: list[int] = []
-            for a, st in sorted(set(zip(action.tolist(), style.tolist()))):
-                keep += np.flatnonzero((action == a) & (style == st))[:LATENT_BANK["per_label"]].tolist()
-            idx = np.array(sorted(keep))
-            self._bank_cache = (positions[idx], action[idx], style[idx])
-        return self._bank_cache
-
-    @torch.no_grad()
-    def latent_bank(self) -> LatentBank:
-        """The posterior codes of `_bank_windows`, each encoded with nothing given, as in the ``empty`` task
-        (see `LatentBank`)."""
-        positions, action, style = self._bank_windows()
-        was_training = self.model.training
-        self.model.eval()
-        mus, logvars = [], []
-        for i in range(0, len(positions), 256):
-            chunk = positions[i : i + 256]
-            series, _, model_mask = self.encode(chunk, np.zeros(chunk.shape[:3], bool), keep_missing=True)
-            mu, logvar = self.model.posterior(series, model_mask)
-            mus.append(mu.cpu())
-            logvars.append(logvar.cpu())
-        self.model.train(was_training)
-        return LatentBank(torch.cat(mus), torch.cat(logvars), torch.from_numpy(action), torch.from_numpy(style))
-
-    @staticmethod
-    def latent_bank_record(bank: LatentBank) -> dict[str, Any]:
-        """What a checkpoint's record says of its bank."""
-        pairs = {(int(a), int(s)) for a, s in zip(bank.action.tolist(), bank.style.tolist())}
-        return {"codes": len(bank), "label_pairs": len(pairs), **LATENT_BANK}
-
-    def train_tensors(self) -> dict[str, torch.Tensor]:
+    # -------------------------------------------------------------------------------- state
+    def state_tensors(self) -> dict[str, torch.Tensor]:
+        """Everything of the run besides the synthesis network: critics, optimiser moments, random states."""
         t: dict[str, torch.Tensor] = {}
         for name, mod in (("disc", self.disc), ("disc_rec", self.disc_rec), ("classifier", self.classifier)):
             if mod is not None:
@@ -398,87 +266,216 @@ class Trainer:
         t["rng.noise"] = self.noise.get_state()
         return t
 
-    def save(self, run_dir: str | Path, extra: dict[str, Any] | None = None) -> Path:
-        run_dir = Path(run_dir)
-        record = self.record()
-        record["rng_numpy"] = self.rng.bit_generator.state
-        record["history_tail"] = self.history[-1:] if self.history else []
-        if extra:
-            record.update(extra)
-        name = f"step-{self.step:07d}"
-        model_tensors = {f"model.{k}": v for k, v in self.model.state_dict().items()}
-        bank = self.latent_bank()
-        model_tensors.update(bank.to_tensors())
-        record["latent_bank"] = self.latent_bank_record(bank)
-        ckpt.save_checkpoint(run_dir / name, model_tensors, record, self.train_tensors())
-        ckpt.write_latest(run_dir, name)
-        ckpt.prune(run_dir, self.cfg.train.keep_checkpoints)
-        return run_dir / name
-
-    def resume(self, path: str | Path) -> dict[str, Any]:
-        """Restore every network, optimiser and random stream from a training checkpoint; returns its record."""
-        folder = ckpt.resolve(path)
-        record = ckpt.load_record(folder)
-        saved = record["skeleton"]
-        skel = self.data.train.skeleton
-        if saved["joint_names"] != list(skel.joint_names) or saved["parents"] != list(skel.parents):
-            raise ckpt.CheckpointError(f"{folder} was trained on skeleton {saved['name']!r} "
-                                       f"({len(saved['joint_names'])} joints), not on this data's {skel.name!r} "
-                                       f"({skel.num_joints} joints)")
-        model_t = ckpt.load_tensors(folder)
-        ckpt.load_state(self.model, model_t, "model", str(folder))
-        train_t = ckpt.load_tensors(folder, ckpt.TRAIN_FILE)
+    def load_state_tensors(self, tensors: dict[str, torch.Tensor], where: str) -> None:
+        """The inverse of `state_tensors` (``where`` names the checkpoint in errors)."""
         for name, mod in (("disc", self.disc), ("disc_rec", self.disc_rec), ("classifier", self.classifier)):
             if mod is not None:
-                ckpt.load_state(mod, train_t, name, str(folder))
+                ckpt.load_state(mod, tensors, name, where)
         for name, opt in (("opt_g", self.opt_g), ("opt_d", self.opt_d)):
             if opt is None:
                 continue
             sd = opt.state_dict()
             state: dict[int, dict[str, torch.Tensor]] = {}
-            for k, v in train_t.items():
+            for k, v in tensors.items():
                 if k.startswith(name + "."):
                     _, pid, key = k.split(".", 2)
                     state.setdefault(int(pid), {})[key] = v
             sd["state"] = state
             opt.load_state_dict(sd)
-        torch.set_rng_state(train_t["rng.torch"])
-        self.noise.set_state(train_t["rng.noise"])
-        self.rng.bit_generator.state = record["rng_numpy"]
-        self.step = int(record["step"])
-        self.lineage = record.get("initialised_from")
-        return record
+        torch.set_rng_state(tensors["rng.torch"])
+        self.noise.set_state(tensors["rng.noise"])
+
+
+def _encode(representation: Representation, positions: np.ndarray, mask: np.ndarray, device: torch.device,
+            keep_missing: bool = False) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    series, base, model_mask = representation.encode(positions, mask, keep_missing)
+    return tuple(torch.from_numpy(a).to(device) for a in (series, base, model_mask))
+
+
+# ------------------------------------------------------------------------------------------------ validation
+@torch.no_grad()
+def validate(model: CVAE, representation: Representation, test: WindowDataset, windows_cap: int,
+             device: torch.device | str = "cpu") -> dict[str, dict[str, float]]:
+    """MPJPE (mm) on the missing entries of fixed test windows, for every task of VALIDATION_TASKS, next to
+    its baseline on the same windows and masks. ``model_mm`` scores one sample per window (seeded, as a user
+    gets with ``samples=1, seed=0``), ``prior_mean_mm`` the synthesis at the prior's mean (temperature 0)."""
+    from motionsynth import baselines
+    from motionsynth.masks import parse_mask
+
+    was_training = model.training
+    model.eval()
+    W = model.cfg.window
+    windows, _ = test.sliding_windows(stride=W // 2)
+    pick = np.linspace(0, len(windows) - 1, min(windows_cap, len(windows))).round().astype(int)
+    windows = windows[pick]
+    results = {}
+    gen = torch.Generator(device=device).manual_seed(0)
+    for name, spec, frames, baseline in VALIDATION_TASKS:
+        mask = np.stack([parse_mask(spec, W, test.skeleton) for _ in windows])
+        pred: dict[float, list[np.ndarray]] = {1.0: [], 0.0: []}
+        for i in range(0, len(windows), 64):
+            w, mk = windows[i : i + 64], mask[i : i + 64]
+            series, base, model_mask = _encode(representation, w, mk, torch.device(device))
+            eps = torch.randn((len(w), model.cfg.latent_channels, W // 8), generator=gen, device=device)
+            for temperature, out in pred.items():
+                y = model.sample(series, model_mask, base=base, temperature=temperature, noise=eps)
+                out.append(representation.decode(y.cpu().numpy(), w, mk))
+        base = getattr(baselines, baseline)(windows, mask)
+        score = ~mask
+        if frames is not None:
+            keep = np.zeros_like(score)
+            keep[:, frames] = True
+            score = score & keep
+        err = lambda p: float(np.linalg.norm(p - windows, axis=-1)[score].mean() * 1000.0)
+        results[name] = {"model_mm": err(np.concatenate(pred[1.0])), "prior_mean_mm": err(np.concatenate(pred[0.0])),
+                         f"{baseline}_mm": err(base), "windows": len(windows)}
+    model.train(was_training)
+    return results
+
+
+def baseline_of(result: dict[str, float]) -> tuple[str, float] | None:
+    """(name, mm) of the baseline in one task's validation result, e.g. ("zero_velocity", 202.1); None when it
+    has none. Every other ``*_mm`` entry is the model's (``model_mm``, ``prior_mean_mm``)."""
+    return next(((k[:-3], v) for k, v in result.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")),
+                None)
+
+
+# ------------------------------------------------------------------------------------------------ latent bank
+def bank_windows(train: WindowDataset, rotate: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The training windows a latent bank encodes: up to ``LATENT_BANK["per_label"]`` for every (action, style)
+    pair found among ``LATENT_BANK["pool"]`` windows of their own random stream (the training stream is left
+    alone), so the same at every checkpoint. (N, T, J, 3) positions, (N,) action and (N,) style indices."""
+    pool = LATENT_BANK["pool"]
+    rng = np.random.default_rng(LATENT_BANK["seed"])
+    positions, labels = train.sample(pool, rng, rotate=rotate)
+    action = labels.get("action", np.full(pool, -1))
+    style = labels.get("style", np.full(pool, -1))
+    keep: list[int] = []
+    for a, st in sorted(set(zip(action.tolist(), style.tolist()))):
+        keep += np.flatnonzero((action == a) & (style == st))[:LATENT_BANK["per_label"]].tolist()
+    idx = np.array(sorted(keep))
+    return positions[idx], action[idx], style[idx]
+
+
+@torch.no_grad()
+def latent_bank(model: CVAE, representation: Representation,
+                windows: tuple[np.ndarray, np.ndarray, np.ndarray], device: torch.device | str = "cpu") -> LatentBank:
+    """The posterior codes of `bank_windows`, each encoded with nothing given, as in the ``empty`` task
+    (see `LatentBank`)."""
+    positions, action, style = windows
+    was_training = model.training
+    model.eval()
+    mus, logvars = [], []
+    for i in range(0, len(positions), 256):
+        chunk = positions[i : i + 256]
+        series, _, model_mask = _encode(representation, chunk, np.zeros(chunk.shape[:3], bool),
+                                        torch.device(device), keep_missing=True)
+        mu, logvar = model.posterior(series, model_mask)
+        mus.append(mu.cpu())
+        logvars.append(logvar.cpu())
+    model.train(was_training)
+    return LatentBank(torch.cat(mus), torch.cat(logvars), torch.from_numpy(action), torch.from_numpy(style))
+
+
+def latent_bank_record(bank: LatentBank) -> dict[str, Any]:
+    """What a checkpoint's record says of its bank."""
+    pairs = {(int(a), int(s)) for a, s in zip(bank.action.tolist(), bank.style.tolist())}
+    return {"codes": len(bank), "label_pairs": len(pairs), **LATENT_BANK}
+
+
+# ------------------------------------------------------------------------------------------------ checkpoints
+def record(trainer: Trainer) -> dict[str, Any]:
+    """The JSON side-record of a checkpoint of this run (see `motionsynth.checkpoint`)."""
+    return {
+        "config": trainer.cfg.to_dict(),
+        "skeleton": trainer.data.train.skeleton.to_dict(),
+        "representation": trainer.data.representation.to_dict(),
+        "labels": trainer.data.labels,
+        "fps": trainer.cfg.fps,
+        "window": trainer.cfg.model.window,
+        "step": trainer.step,
+        "code_revision": ckpt.code_revision(),
+        "data": trainer.cfg.data,
+        **({"initialised_from": trainer.lineage} if trainer.lineage else {}),
+    }
+
+
+def save(trainer: Trainer, run_dir: str | Path, bank: LatentBank | None = None,
+         extra: dict[str, Any] | None = None) -> Path:
+    """Write ``run_dir/step-NNNNNNN`` (the synthesis network with its latent bank, the record, the training
+    state), point ``latest`` at it and prune old ones. ``bank`` defaults to one computed now."""
+    run_dir = Path(run_dir)
+    if bank is None:
+        bank = latent_bank(trainer.model, trainer.data.representation,
+                           bank_windows(trainer.data.train, trainer.cfg.train.rotate), trainer.device)
+    meta = record(trainer)
+    meta["rng_numpy"] = trainer.rng.bit_generator.state
+    meta["history_tail"] = trainer.history[-1:] if trainer.history else []
+    meta.update(extra or {})
+    meta["latent_bank"] = latent_bank_record(bank)
+    name = f"step-{trainer.step:07d}"
+    model_tensors = {f"model.{k}": v for k, v in trainer.model.state_dict().items()}
+    model_tensors.update(bank.to_tensors())
+    ckpt.save_checkpoint(run_dir / name, model_tensors, meta, trainer.state_tensors())
+    ckpt.write_latest(run_dir, name)
+    ckpt.prune(run_dir, trainer.cfg.train.keep_checkpoints)
+    return run_dir / name
+
+
+def resume(trainer: Trainer, path: str | Path, weights_only: bool = False) -> dict[str, Any]:
+    """Restore every network, optimiser and random stream of ``trainer`` from a training checkpoint; returns
+    its record. ``weights_only`` restores the synthesis network and the step alone (all a shipped one has)."""
+    folder = ckpt.resolve(path)
+    meta = ckpt.load_record(folder)
+    saved = meta["skeleton"]
+    skel = trainer.data.train.skeleton
+    if saved["joint_names"] != list(skel.joint_names) or saved["parents"] != list(skel.parents):
+        raise ckpt.CheckpointError(f"{folder} was trained on skeleton {saved['name']!r} "
+                                   f"({len(saved['joint_names'])} joints), not on this data's {skel.name!r} "
+                                   f"({skel.num_joints} joints)")
+    ckpt.load_state(trainer.model, ckpt.load_tensors(folder), "model", str(folder))
+    trainer.step = int(meta["step"])
+    if weights_only:  # fresh critics, optimiser moments and random streams
+        return meta
+    trainer.load_state_tensors(ckpt.load_tensors(folder, ckpt.TRAIN_FILE), str(folder))
+    trainer.rng.bit_generator.state = meta["rng_numpy"]
+    trainer.lineage = meta.get("initialised_from")
+    return meta
 
 
 # ------------------------------------------------------------------------------------------------ the loop
-def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None, resume: bool = False,
-          device: str | None = None, progress: bool = True, init_from: str | Path | None = None) -> Trainer:
-    """Train until ``cfg.train.steps``; checkpoint every ``checkpoint_every`` steps and at the end.
+def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None, resume_run: bool = False,
+          device: str | None = None, progress: bool = True, init_from: str | Path | None = None,
+          budget_s: float | None = None) -> Trainer:
+    """Train until ``cfg.train.steps``, or until ``budget_s`` seconds of training have passed; checkpoint every
+    ``checkpoint_every`` steps and at the end (validated).
 
-    ``init_from`` (a training checkpoint) starts a new run from its networks, optimiser moments, random streams
-    and step count, under this ``cfg``: fine-tuning with changed losses or masks. The record keeps the chain
-    of earlier runs (``initialised_from``)."""
+    ``resume_run`` continues the run in ``run_dir`` from its latest checkpoint. ``init_from`` (a checkpoint)
+    starts a new run from its networks, optimiser moments, random streams and step count, under this ``cfg``:
+    fine-tuning with changed losses or masks; a shipped checkpoint gives the synthesis network and step alone.
+    The record keeps the chain of earlier runs (``initialised_from``)."""
     from tqdm import tqdm
 
     ddp = init_distributed()
     device = device or (f"cuda:{ddp.local_rank}" if torch.cuda.is_available() else "cpu")
     run_dir = Path(run_dir)
     cfg = resolve_fps(cfg)
-    if resume and (run_dir / "latest").is_file():
+    if resume_run and (run_dir / "latest").is_file():
         saved = ckpt.load_record(run_dir)
         steps = cfg.train.steps
         cfg = Config.from_dict(saved["config"])
         cfg.train.steps = steps  # --steps may extend a finished run
     data = prepare_data(cfg, data_root, verbose=ddp.main)
     trainer = Trainer(cfg, data, device, ddp)
-    if resume and (run_dir / "latest").is_file():
-        trainer.resume(run_dir)
+    if resume_run and (run_dir / "latest").is_file():
+        resume(trainer, run_dir)
         if ddp.main:
             print(f"resumed {run_dir} at step {trainer.step}")
     elif init_from is not None:
         init_from = ckpt.resolve(init_from)
+        weights_only = not (init_from / ckpt.TRAIN_FILE).is_file()
         try:
-            earlier = trainer.resume(init_from)
+            earlier = resume(trainer, init_from, weights_only=weights_only)
         except ckpt.CheckpointError as e:
             raise ckpt.CheckpointError(f"--init-from {init_from}: its networks do not fit the ones this command's "
                                        f"settings build ({e}); keep the model sizes and the adversarial switch "
@@ -490,24 +487,32 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
         trainer.lineage = {"checkpoint": str(init_from), "step": trainer.step, "config": earlier["config"],
                            "code_revision": earlier.get("code_revision"),
                            "initialised_from": earlier.get("initialised_from")}
+        trainer.lineage["weights_only"] = weights_only
         if ddp.main:
-            print(f"initialised from {init_from} at step {trainer.step}")
-    if resume and not (run_dir / "latest").is_file() and ddp.main:
+            print(f"initialised from {init_from} at step {trainer.step}"
+                  + (" (weights only: fresh discriminators and optimiser moments)" if weights_only else ""))
+    if resume_run and not (run_dir / "latest").is_file() and ddp.main:
         print(f"nothing to resume in {run_dir}; starting afresh")
     writer = None
     if ddp.main:
         run_dir.mkdir(parents=True, exist_ok=True)
-        (run_dir / "config.json").write_text(json.dumps(cfg.to_dict(), indent=1))
-        from torch.utils.tensorboard import SummaryWriter
-
-        writer = SummaryWriter(str(run_dir / "tb"))
-    tc = cfg.train
+        (run_dir / "config.json").write_text(json.dumps(trainer.cfg.to_dict(), indent=1))
+        try:
+            from torch.utils.tensorboard import SummaryWriter
+        except ImportError:  # tensorboard is optional: log.jsonl has every figure too
+            print("tensorboard is not installed: logging to log.jsonl only")
+        else:
+            writer = SummaryWriter(str(run_dir / "tb"))
+    tc = trainer.cfg.train
+    bank_source = bank_windows(data.train, tc.rotate) if ddp.main else None
     bar = tqdm(total=tc.steps, initial=trainer.step, disable=not (progress and ddp.main), dynamic_ncols=True)
     log_file = open(run_dir / "log.jsonl", "a") if ddp.main else None
     t_last, steps_last = time.time(), trainer.step
+    started = time.time()
     try:
         while trainer.step < tc.steps:
             logs = trainer.train_step(trainer.next_batch())
+            last = trainer.step == tc.steps or _out_of_time(started, budget_s, ddp, trainer.device)
             if ddp.main:
                 bar.update(1)
                 if trainer.step % tc.log_every == 0 or trainer.step == 1:
@@ -518,23 +523,29 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
                     log_file.write(json.dumps(entry) + "\n")
                     log_file.flush()
                     for k, v in logs.items():
-                        writer.add_scalar(f"train/{k}", v, trainer.step)
+                        if writer:
+                            writer.add_scalar(f"train/{k}", v, trainer.step)
                     bar.set_postfix(total=f"{logs['total']:.3f}", rec=f"{logs['app_rec']:.3f}",
                                     gen=f"{logs.get('app_gen', 0):.3f}", kl=f"{logs['kl_gen']:.3f}")
                 val = None
-                if trainer.step % tc.val_every == 0 or trainer.step == tc.steps:
-                    val = trainer.validate()
+                if trainer.step % tc.val_every == 0 or last:
+                    val = validate(trainer.model, data.representation, data.test, tc.val_windows, trainer.device)
                     for task, r in val.items():
                         for k, v in r.items():
-                            if k.endswith("_mm"):
+                            if k.endswith("_mm") and writer:
                                 writer.add_scalar(f"val/{task}/{k}", v, trainer.step)
                     log_file.write(json.dumps({"step": trainer.step, "validation": val}) + "\n")
                     log_file.flush()
                     bar.write(f"step {trainer.step} validation (mm on missing entries): " + "; ".join(
                         f"{t}: model {r['model_mm']:.1f} (mean z {r['prior_mean_mm']:.1f}) vs {baseline_of(r)[1]:.1f}"
                         for t, r in val.items()))
-                if trainer.step % tc.checkpoint_every == 0 or trainer.step == tc.steps:
-                    trainer.save(run_dir, {"validation": val} if val else None)
+                if trainer.step % tc.checkpoint_every == 0 or last:
+                    bank = latent_bank(trainer.model, data.representation, bank_source, trainer.device)
+                    save(trainer, run_dir, bank, {"validation": val} if val else None)
+            if last and trainer.step < tc.steps:
+                if ddp.main:
+                    bar.write(f"time budget of {budget_s:g} s spent at step {trainer.step}; checkpoint written")
+                break
     finally:
         bar.close()
         if log_file:
@@ -546,23 +557,11 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
     return trainer
 
 
-def baseline_of(result: dict[str, float]) -> tuple[str, float] | None:
-    """(name, mm) of the baseline in one task's validation result, e.g. ("zero_velocity", 202.1); None when it
-    has none. Every other ``*_mm`` entry is the model's (``model_mm``, ``prior_mean_mm``)."""
-    return next(((k[:-3], v) for k, v in result.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")),
-                None)
-
-
-def validate_checkpoint(checkpoint: str | Path, data_root: str | Path | None = None,
-                        max_windows: int | None = None) -> dict[str, Any]:
-    """Run the training run's validation (VALIDATION_TASKS on the test split) on a saved checkpoint."""
-    from motionsynth.synthesize import load
-
-    synth = load(checkpoint)
-    cfg = Config.from_dict(synth.record["config"])
-    data = prepare_data(cfg, data_root, verbose=False)
-    data.representation = synth.representation  # the checkpoint's own normalisation, not a refit
-    trainer = Trainer(cfg, data)
-    trainer.model = synth.model
-    return {"checkpoint": str(checkpoint), "step": synth.record.get("step"), "data": cfg.data, "fps": cfg.fps,
-            "window": cfg.model.window, "tasks": trainer.validate(max_windows)}
+def _out_of_time(started: float, budget_s: float | None, ddp: Dist, device: torch.device) -> bool:
+    """Whether the time budget is spent; under DDP every rank takes rank 0's clock, so all stop at one step."""
+    if budget_s is None:
+        return False
+    spent = torch.tensor([float(time.time() - started >= budget_s)], device=device)
+    if ddp.world > 1:
+        dist.broadcast(spent, src=0)
+    return bool(spent.item())

@@ -102,3 +102,15 @@ def test_convert_alias_and_rotation_order(capsys, tmp_path, data_root):
     code, _, err = run(capsys, "export", data_root / BANDAI_CLIP, "--out", tmp_path / "x.npz",
                        "--rotation-order", "XYZ")
     assert code == 2 and "bvh only" in err
+
+
+def test_inspect_a_folder_with_nothing_readable_is_an_error(capsys, tmp_path):
+    (tmp_path / "broken.bvh").write_text("HIERARCHY\nROOT x\n{\n  OFFSET 0 0\n}\nMOTION\n")
+    code, out, err = run(capsys, "inspect", tmp_path)
+    assert code == 2 and "broken.bvh" in out and "line 5" in out  # the summary still lists every skipped file
+    assert err.strip().splitlines() == [f"motionsynth inspect: error: {tmp_path}: no readable motion file: all 1 "
+                                        "file(s) were skipped (the list above gives each reason)"]
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    code, _, err = run(capsys, "inspect", empty, "--json")
+    assert code == 2 and "the folder holds no files" in err

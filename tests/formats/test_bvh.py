@@ -10,7 +10,8 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from motionsynth.formats import FormatError, read_cmu_expmap
-from motionsynth.formats.bvh import (BVHHierarchy, _kabsch, _swing, bandai_labels, read_bvh, write_bvh)
+from motionsynth.formats.bandai import labels as bandai_labels
+from motionsynth.formats.bvh import BVHHierarchy, _kabsch, _swing, read_bvh, write_bvh
 from motionsynth.motion import Motion
 from motionsynth.skeleton import BODY_PARTS, Skeleton
 

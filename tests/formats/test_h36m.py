@@ -117,3 +117,73 @@ def test_bad_values_are_named_by_line(tmp_path, value, message):
     path.write_text("\n\n".join(rows) + "\n")  # blank lines between frames are allowed
     with pytest.raises(FormatError, match=rf"walking_1\.txt: line 5 holds {message}"):
         read_h36m(path)
+
+
+# ---------------------------------------------------------------------------------------------- the root's path
+# The first six numbers of a frame are the root's change since the previous frame (Martinez et al.'s
+# revert_coordinate_space): R_t = expmap(r_t) @ R_prev, T_t = T_prev + R_prev^T @ d_t, from R = I, T = 0.
+
+def test_a_turn_then_a_step_follow_the_accumulation_rule(tmp_path):
+    # frame 1: step 100 mm along the body's forward axis (+z) and turn 90 degrees about y;
+    # frame 2: step 100 mm again. The first step is taken in the starting frame: T1 = (0, 0, 100). Then
+    # R1 = Ry(90) = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]], so the second step R1^T @ (0, 0, 100) = (-100, 0, 0):
+    # T2 = (-100, 0, 100). In the loaders' row-vector rule the body's forward axis is (0, 0, 1) @ R1 = (-1, 0, 0),
+    # and the right hip at frame 1 sits at T1 + (-132.948591, 0, 0) @ R1 = T1 + (0, 0, -132.948591).
+    frames = [frame(), frame(root=(0.0, 0.0, 100.0), j0=(0.0, np.pi / 2, 0.0)), frame(root=(0.0, 0.0, 100.0))]
+    p = read_h36m(write_frames(tmp_path / "S1" / "walking_1.txt", frames)).positions * 1000.0
+    np.testing.assert_allclose(p[:, 0], [[0, 0, 0], [0, 0, 100], [-100, 0, 100]], atol=1e-3)
+    np.testing.assert_allclose(p[1, 1], [0, 0, 100 - 132.948591], atol=1e-3)
+    np.testing.assert_allclose(p[2, 1], [-100, 0, 100 - 132.948591], atol=1e-3)  # no turn at frame 2: same heading
+
+
+def test_a_constant_step_and_turn_walk_a_circle_of_the_right_radius(tmp_path):
+    step, turn, n = 15.0, 2 * np.pi / 500, 500  # 15 mm a frame forward, a full turn in 500 frames (10 s)
+    frames = [frame()] + [frame(root=(0.0, 0.0, step), j0=(0.0, turn, 0.0)) for _ in range(n - 1)]
+    m = read_h36m(write_frames(tmp_path / "S1" / "walkingdog_1.txt", frames))
+    root = m.positions[:, 0].astype(np.float64) * 1000.0
+    radius = step / (2 * np.sin(turn / 2))  # each step is a chord of the circle, turned by `turn` from the last
+    centre = root.mean(axis=0)  # 500 consecutive vertices of a regular 500-gon: their mean is its centre
+    np.testing.assert_allclose(np.linalg.norm(root - centre, axis=1), radius, rtol=1e-4)
+    np.testing.assert_allclose(root[:, 1], 0.0, atol=1e-6)  # on the ground plane: the turns are about y
+    speed = np.linalg.norm(np.diff(root, axis=0), axis=1) * m.fps / 1000.0
+    np.testing.assert_allclose(speed, step * 50 / 1000.0, rtol=1e-5)  # walking walks: 0.75 m/s as put in
+    # the hips turn `turn` a frame: the heading after k frames is k * turn
+    hips = m.positions[:, 6] - m.positions[:, 1]
+    heading = np.unwrap(np.arctan2(hips[:, 0], hips[:, 2]))
+    np.testing.assert_allclose(np.diff(heading), -turn, atol=1e-5)
+    np.testing.assert_allclose(m.skeleton.bone_lengths(m.positions)[-1], m.skeleton.rest_bone_lengths, atol=1e-5)
+
+
+def test_a_straight_walk_moves_at_the_speed_put_in_and_zero_root_stays_put(tmp_path):
+    # 18 mm a frame forward at 50 Hz: 0.9 m/s along +z; the body faces +z (toes along +z at rest)
+    frames = [frame()] + [frame(root=(0.0, 0.0, 18.0), j2=(0.2 * np.sin(k / 5), 0.0, 0.0)) for k in range(1, 100)]
+    path = write_frames(tmp_path / "S1" / "walking_2.txt", frames)
+    m = read_h36m(path)
+    np.testing.assert_allclose(np.diff(m.positions[:, 0], axis=0) * 50.0, [[0.0, 0.0, 0.9]] * 99, atol=1e-5)
+    assert m.positions[:, 4, 2].mean() > m.positions[:, 0, 2].mean()  # toes ahead of the hips: facing the way walked
+    zero = read_h36m(path, root="zero")
+    np.testing.assert_allclose(zero.positions[:, 0], 0.0, atol=1e-9)  # the prediction protocols' view
+    np.testing.assert_allclose(zero.positions - zero.positions[:, :1], m.positions - m.positions[:, :1], atol=1e-6)
+    with pytest.raises(FormatError, match="root must be one of trajectory, zero"):
+        read_h36m(path, root="absolute")
+
+
+def test_inspect_reads_a_generated_h36m_folder(tmp_path, capsys):
+    import json
+
+    from motionsynth.cli import main
+
+    walk = [frame()] + [frame(root=(0.0, 0.0, 15.0), j0=(0.0, 0.01, 0.0)) for _ in range(99)]
+    for subject in ("S1", "S5"):
+        write_frames(tmp_path / "h36m" / subject / "walking_1.txt", walk)
+        write_frames(tmp_path / "h36m" / subject / "eating_1.txt", [frame()] * 20)
+    assert main(["inspect", str(tmp_path / "h36m"), "--json"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert s["clips"] == 4 and s["fps"] == {"50": 4} and s["skeletons"] == {"h36m32 (32 joints)": 4}
+    assert s["by_label"]["subject"] == {"S1": {"clips": 2, "frames": 120}, "S5": {"clips": 2, "frames": 120}}
+    assert main(["inspect", str(tmp_path / "h36m" / "S5" / "walking_1.txt"), "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["format"] == "h36m-expmap" and info["frames"] == 100 and info["bone_length_drift_mm"] < 1e-3
+    m = load(tmp_path / "h36m" / "S5" / "walking_1.txt")
+    speed = np.linalg.norm(np.diff(m.positions[:, 0], axis=0), axis=-1) * m.fps
+    np.testing.assert_allclose(speed[1:], 0.75, rtol=1e-5)  # 15 mm a frame at 50 Hz

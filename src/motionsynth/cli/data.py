@@ -21,7 +21,8 @@ def register(subparsers) -> None:
                     "with the reason. PATH may also name a dataset folder of the data root (e.g. cmu_mocap).",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
-    p.add_argument("path", metavar="PATH", help="motion file (.bvh, CMU/H3.6M exp-map .txt, .npz/.npy) or folder")
+    p.add_argument("path", metavar="PATH",
+                   help="motion file (.bvh, CMU/H3.6M exp-map .txt, .npz/.npy, AMASS .npz) or folder")
     p.add_argument("--json", action="store_true", help="print one JSON document instead of text")
     p.add_argument("--files", action="store_true", help="folders: also list every motion (text output)")
     _add_input_options(p)
@@ -51,10 +52,13 @@ def register(subparsers) -> None:
 
 def _add_input_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--input-format", default=None, metavar="FMT",
-                   help="input format: bvh, cmu-expmap, h36m-expmap, npz, npy (default: detected)")
+                   help="input format: bvh, cmu-expmap, h36m-expmap, npz, npy, amass (default: detected)")
     p.add_argument("--skeleton", default=None, metavar="JSON",
                    help="bare .npy/.npz arrays: skeleton JSON with joint_names and parents")
     p.add_argument("--fps", type=float, default=None, metavar="N", help="bare .npy/.npz arrays: frame rate")
+    p.add_argument("--body-model", default=None, metavar="PATH",
+                   help="AMASS .npz clips: your SMPL-H (or SMPL-X) model.npz, or the folder of male/, female/, "
+                        "neutral/model.npz (the model cannot be shipped)")
 
 
 def _reader_kwargs(args: argparse.Namespace, path: Path) -> dict[str, Any]:
@@ -67,11 +71,22 @@ def _reader_kwargs(args: argparse.Namespace, path: Path) -> dict[str, Any]:
             kw["skeleton"] = args.skeleton
         if args.fps is not None:
             kw["fps"] = args.fps
+    if getattr(args, "body_model", None) is not None:
+        if args.input_format not in (None, "amass"):
+            raise CLIError("--body-model applies to AMASS .npz clips only")
+        if path.is_file():
+            from motionsynth.formats import detect_format
+
+            if (args.input_format or detect_format(path)) != "amass":
+                raise CLIError(f"--body-model applies to AMASS .npz clips; {path} is not one")
+        kw["body_model"] = args.body_model
     return kw
 
 
 def _resolve(path_arg: str, data_root: str | None) -> Path:
     """PATH as given, else a dataset folder of the data root of that name."""
+    if not path_arg.strip():
+        raise CLIError("the path is empty: give a motion file or a folder")
     path = Path(path_arg).expanduser()
     if path.exists():
         return path
@@ -105,7 +120,12 @@ def _inspect(args: argparse.Namespace) -> int:
         print(json.dumps(summary, indent=2))
     else:
         _print_summary(summary, args.files)
-    return 0 if report.motions else 1
+    if not report.motions:  # nothing to describe is the user's error: say so in one line, exit code 2
+        where = "the JSON's skipped list" if args.json else "the list above"
+        what = (f"all {len(report.skipped)} file(s) were skipped ({where} gives each reason)" if report.skipped
+                else "the folder holds no files")
+        raise CLIError(f"{path}: no readable motion file: {what}")
+    return 0
 
 
 def _motion_info(motion) -> dict[str, Any]:

@@ -8,10 +8,24 @@ import sys
 
 from motionsynth.cli import CLIError, add_data_root
 
-#: The protocols of motionsynth.evaluate.PROTOCOLS (listed here so that --help does not import torch).
-PROTOCOL_NAMES = ("cmu-predict", "cmu-stochastic", "bandai-inbetween", "completion", "action-generation", "speed")
+#: The protocols of motionsynth.evaluation.PROTOCOLS (listed here so that --help does not import torch).
+PROTOCOL_NAMES = ("cmu-predict", "cmu-stochastic", "bandai-inbetween", "completion", "action-generation",
+                  "h36m-predict", "h36m-stochastic")
 _DEFAULT_CHECKPOINT = {"cmu-predict": "cmu", "cmu-stochastic": "cmu", "bandai-inbetween": "bandai",
-                       "completion": "cmu and bandai", "action-generation": "bandai", "speed": "cmu"}
+                       "completion": "cmu and bandai", "action-generation": "bandai",
+                       "h36m-predict": "none shipped, give --checkpoint (a Human3.6M run)",
+                       "h36m-stochastic": "none shipped, give --checkpoint (a Human3.6M run)"}
+_VARIANTS = {"cmu-predict": ("sliding", "ltd"), "h36m-predict": ("ltd", "hisrep")}
+#: Where the speed measurements went when they stopped being a protocol.
+SPEED_BENCHMARK = ".venv/bin/python benchmarks/bench_speed.py"
+
+
+def _protocol(name: str) -> str:
+    if name == "speed":
+        raise argparse.ArgumentTypeError(f"speed is a benchmark now, not a protocol: run {SPEED_BENCHMARK}")
+    if name not in PROTOCOL_NAMES:
+        raise argparse.ArgumentTypeError(f"invalid choice: {name!r} (choose from {', '.join(PROTOCOL_NAMES)})")
+    return name
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -19,8 +33,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         "evaluate", help="run an evaluation protocol (model against baselines, same windows)",
         description="Evaluate a checkpoint on a standard protocol, with non-learned baselines on the same windows. "
                     "Prints the windows used, text tables and notes on comparability; --json for machine output. "
-                    "Default checkpoints: " + ", ".join(f"{k}: {v}" for k, v in _DEFAULT_CHECKPOINT.items()) + ".")
-    p.add_argument("--protocol", choices=PROTOCOL_NAMES, required=True)
+                    "Default checkpoints: " + ", ".join(f"{k}: {v}" for k, v in _DEFAULT_CHECKPOINT.items()) + ". "
+                    f"Synthesis and training speed: {SPEED_BENCHMARK}.")
+    p.add_argument("--protocol", type=_protocol, required=True, metavar="{" + ",".join(PROTOCOL_NAMES) + "}",
+                   help=f"the protocol to run (speed is a benchmark: {SPEED_BENCHMARK})")
     p.add_argument("--checkpoint", default=None, metavar="C",
                    help="checkpoint folder, run folder or shipped model name (default: the shipped model)")
     add_data_root(p)
@@ -31,8 +47,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--samples", type=int, default=None, metavar="K",
                    help="samples per window (default: the protocol's own, e.g. 50 for cmu-stochastic)")
     p.add_argument("--seed", type=int, default=0, help="noise seed (default 0)")
-    p.add_argument("--variant", choices=["sliding", "ltd", "both"], default="both",
-                   help="cmu-predict test windows: every window (MSR-GCN/PGBIG), LTD's 8 per file, or both")
+    p.add_argument("--variant", choices=["sliding", "ltd", "hisrep", "both"], default="both",
+                   help="cmu-predict test windows: every window (MSR-GCN/PGBIG), LTD's 8 per file, or both; "
+                        "h36m-predict: LTD's 8 per action, HisRepItself's 256 per action (hisrep), or both")
+    p.add_argument("--input-frames", type=int, choices=[10, 50], default=None,
+                   help="h36m-predict: given frames at 25 fps (default 10; 50 as HisRepItself and siMLPe)")
     p.add_argument("--temperatures", default=None, metavar="T1,T2",
                    help="action-generation: prior temperatures to generate at (default 1)")
     p.add_argument("--recognizer", default=None, metavar="DIR",
@@ -48,22 +67,25 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from motionsynth import evaluate as ev
+    from motionsynth import evaluation as ev
 
     if args.max_windows is not None and args.max_windows < 1:
         raise CLIError(f"--max-windows must be at least 1, got {args.max_windows}")
     if args.samples is not None and args.samples < 1:
         raise CLIError(f"--samples must be at least 1, got {args.samples}")
-    kwargs = {"checkpoint": args.checkpoint, "data_root": args.data_root, "progress": not args.quiet}
-    if args.protocol != "speed":
-        kwargs["max_windows"] = args.max_windows
-        kwargs["seed"] = args.seed
-        if args.samples is not None:
-            kwargs["samples"] = args.samples
-    elif args.samples is not None:
-        kwargs["samples"] = (1, args.samples)
-    if args.protocol == "cmu-predict" and args.variant != "both":
+    kwargs = {"checkpoint": args.checkpoint, "data_root": args.data_root, "progress": not args.quiet,
+              "max_windows": args.max_windows, "seed": args.seed}
+    if args.samples is not None:
+        kwargs["samples"] = args.samples
+    if args.variant != "both":
+        if args.variant not in _VARIANTS.get(args.protocol, ()):
+            known = "; ".join(f"{p}: {', '.join(v)}" for p, v in _VARIANTS.items())
+            raise CLIError(f"--variant {args.variant} does not apply to {args.protocol} ({known})")
         kwargs["variants"] = (args.variant,)
+    if args.input_frames is not None:
+        if args.protocol != "h36m-predict":
+            raise CLIError("--input-frames belongs to --protocol h36m-predict")
+        kwargs["input_frames"] = args.input_frames
     if args.protocol == "action-generation":
         if args.temperatures:
             try:

@@ -115,12 +115,6 @@ def _demo_tasks() -> tuple[str, ...]:
 
 
 # ---------------------------------------------------------------------------------------------- shared
-def load_synthesizer(checkpoint: str | None) -> "Synthesizer":
-    from motionsynth.synthesize import load
-
-    return load(checkpoint)
-
-
 def describe_checkpoint(synth: "Synthesizer", checkpoint: str | None) -> str:
     rec = synth.record
     name = checkpoint or rec.get("shipped_name") or "cmu"
@@ -238,7 +232,9 @@ def _parse_range(text: str, num_frames: int) -> slice:
 
 # ---------------------------------------------------------------------------------------------- complete
 def run_complete(args: argparse.Namespace) -> int:
-    synth = load_synthesizer(args.checkpoint)
+    from motionsynth import synthesize
+
+    synth = synthesize.load(args.checkpoint)
     if args.list_actions:
         return list_labels(synth, args.checkpoint)
     if not args.input:
@@ -309,7 +305,9 @@ def run_complete(args: argparse.Namespace) -> int:
 
 # ---------------------------------------------------------------------------------------------- generate
 def run_generate(args: argparse.Namespace) -> int:
-    synth = load_synthesizer(args.checkpoint)
+    from motionsynth import synthesize
+
+    synth = synthesize.load(args.checkpoint)
     if args.list_actions:
         return list_labels(synth, args.checkpoint)
     out_dir = _check_common(args)

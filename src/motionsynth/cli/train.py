@@ -4,15 +4,19 @@ from __future__ import annotations
 
 import argparse
 
-from motionsynth.cli import add_data_root
+from motionsynth.cli import CLIError, add_data_root
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("train", help="train the CVAE (checkpoints resume exactly; torchrun for several processes)",
                        description="Train the unified CVAE. Under `torchrun --nproc-per-node N -m motionsynth train "
                                    "...` it trains with DistributedDataParallel, rank 0 writing checkpoints.")
-    p.add_argument("--data", default="cmu", help="cmu | bandai | h36m | bvh:DIR | npz:DIR (default: cmu)")
+    p.add_argument("--data", default="cmu",
+                   help="cmu | bandai | h36m | h36m-mao | h36m-dlow | amass[:DIR] | bvh:DIR | npz:DIR (default: cmu)")
     add_data_root(p)
+    p.add_argument("--body-model", default=None, metavar="PATH",
+                   help="--data amass: your SMPL-H (or SMPL-X) model.npz, or the folder of male/, female/, "
+                        "neutral/model.npz; recorded with the run")
     p.add_argument("--preset", default="cpu", choices=["cpu", "paper"], help="model and optimiser sizes")
     p.add_argument("--steps", type=int, default=None, help="total training steps (default: the preset's)")
     p.add_argument("--batch-size", type=int, default=None)
@@ -28,7 +32,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--set", action="append", default=[], metavar="SECTION.FIELD=VALUE",
                    help="override any field of the preset's config (repeatable), e.g. --set train.w_velocity=20 "
                         "--set model.use_attention=false; see motionsynth/config.py for the fields")
-    p.add_argument("--bf16", action="store_true", help="bf16 mixed precision (GPUs)")
+    p.add_argument("--minutes", type=float, default=None,
+                   help="time budget: stop (with a validated checkpoint) after this many minutes of training")
+    p.add_argument("--bf16", action="store_true", help="bf16 mixed precision (GPUs, and CPUs with bf16 units)")
     p.add_argument("--device", default=None, help="cpu, cuda, cuda:1 (default: cuda when available)")
     p.add_argument("--out", required=True, metavar="RUN_DIR", help="run folder: checkpoints, logs, TensorBoard")
     p.add_argument("--resume", action="store_true", help="continue the run in RUN_DIR from its latest checkpoint")
@@ -50,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
     from motionsynth.train import train
 
     cfg = preset(args.preset)
-    cfg.data = args.data
+    cfg.data = _data_spec(args.data, args.body_model)
     cfg = with_overrides(cfg, steps=args.steps, batch_size=args.batch_size, lr=args.lr, seed=args.seed,
                          val_every=args.val_every, checkpoint_every=args.checkpoint_every,
                          keep_checkpoints=args.keep_checkpoints)
@@ -67,23 +73,44 @@ def run(args: argparse.Namespace) -> int:
         try:
             set_option(cfg, assignment)
         except ValueError as e:
-            raise SystemExit(f"motionsynth train: {e}") from None
+            raise CLIError(str(e)) from None  # one line, exit code 2, as every usage error
+    if args.minutes is not None and not args.minutes > 0:
+        raise CLIError(f"--minutes must be a positive number of minutes, got {args.minutes:g}")
     if args.resume and args.init_from:
-        raise SystemExit("motionsynth train: --resume and --init-from exclude each other (--resume continues "
-                         "RUN_DIR, --init-from starts it from another run's checkpoint)")
+        raise CLIError("--resume and --init-from exclude each other (--resume continues RUN_DIR, --init-from "
+                       "starts it from another run's checkpoint)")
     if args.resume and args.set:
-        raise SystemExit("motionsynth train: --set does not apply with --resume (a resumed run keeps the settings "
-                         "it was started with; only --steps may extend it); fine-tune with --init-from instead")
-    trainer = train(cfg, args.out, data_root=args.data_root, resume=args.resume, device=args.device,
-                    init_from=args.init_from)
+        raise CLIError("--set does not apply with --resume (a resumed run keeps the settings it was started "
+                       "with; only --steps may extend it); fine-tune with --init-from instead")
+    trainer = train(cfg, args.out, data_root=args.data_root, resume_run=args.resume, device=args.device,
+                    init_from=args.init_from, budget_s=None if args.minutes is None else 60.0 * args.minutes)
     print(f"finished at step {trainer.step}; checkpoint in {args.out}")
     return 0
+
+
+def _data_spec(data: str, body_model: str | None) -> str:
+    """``--data`` with ``--body-model`` folded in (``amass:DIR?body_model=PATH``), so that the run records it."""
+    if body_model is None:
+        return data
+    from pathlib import Path
+
+    from motionsynth.datasets import dataset_name
+
+    if dataset_name(data) != "amass":
+        raise CLIError(f"--body-model applies to --data amass (AMASS clips), not --data {data}")
+    if "?" in data:
+        raise CLIError(f"--data {data} names its options already; give the body model once")
+    path = Path(body_model).expanduser()
+    if not path.exists():
+        raise CLIError(f"--body-model {body_model}: no such file or folder")
+    return f"{data}?body_model={path.resolve()}"
 
 
 def run_validate(args: argparse.Namespace) -> int:
     import json
 
-    from motionsynth.train import baseline_of, validate_checkpoint
+    from motionsynth.evaluation.validation import validate_checkpoint
+    from motionsynth.train import baseline_of
 
     result = validate_checkpoint(args.checkpoint, args.data_root, args.max_windows)
     if args.json:

@@ -7,6 +7,7 @@ BVH                     :func:`~motionsynth.formats.bvh.read_bvh`  :func:`~motio
 CMU-Mocap exp-map .txt  :func:`read_cmu_expmap` (117 columns)
 H3.6M exp-map .txt      :func:`~motionsynth.formats.h36m.read_h36m` (99 columns)
 .npz / .npy positions   :func:`~motionsynth.formats.arrays.read_arrays`  :func:`~motionsynth.formats.arrays.write_npz`
+AMASS .npz (SMPL-H/X)   :func:`~motionsynth.formats.amass.read_amass` (``body_model=``)
 ======================  =========================================  ==========================================
 
 :func:`load` picks the reader by suffix and content, :func:`save` the writer by suffix, and
@@ -21,22 +22,23 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
+from motionsynth.errors import MotionsynthError
 from motionsynth.formats.expmap import CMU_FPS, CMU_SKELETON, FormatError, read_cmu_expmap
-from motionsynth.motion import Motion, MotionError
-from motionsynth.skeleton import SkeletonError
+from motionsynth.motion import Motion
 
 __all__ = ["FormatError", "read_cmu_expmap", "CMU_SKELETON", "CMU_FPS", "load", "load_directory", "save",
            "LoadReport", "detect_format", "FORMATS", "MOTION_SUFFIXES"]
 
 #: Format names accepted by :func:`load`.
-FORMATS = ("bvh", "cmu-expmap", "h36m-expmap", "npz", "npy")
+FORMATS = ("bvh", "cmu-expmap", "h36m-expmap", "npz", "npy", "amass")
 #: File suffixes :func:`load_directory` treats as motion files.
 MOTION_SUFFIXES = (".bvh", ".txt", ".npz", ".npy")
 _CMU_COLUMNS, _H36M_COLUMNS = 117, 99
 
 
 def detect_format(path: str | Path) -> str:
-    """The format of a motion file, by suffix, and for ``.txt`` by the number of columns (117 CMU, 99 H3.6M).
+    """The format of a motion file, by suffix, and for ``.txt`` by the number of columns (117 CMU, 99 H3.6M); an
+    ``.npz`` holding AMASS entries (``poses`` and ``trans``, or a subject's ``shape.npz``) is ``amass``.
 
     Raises:
         FormatError: the suffix is unknown or a ``.txt`` file is not a table of 117 or 99 columns.
@@ -45,10 +47,14 @@ def detect_format(path: str | Path) -> str:
     suffix = path.suffix.lower()
     if suffix == ".bvh":
         return "bvh"
-    if suffix in (".npz", ".npy"):
-        return suffix[1:]
+    if suffix == ".npz":
+        from motionsynth.formats.amass import is_amass_npz
+
+        return "amass" if is_amass_npz(path) else "npz"
+    if suffix == ".npy":
+        return "npy"
     if suffix == ".txt":
-        with open(path, "r", encoding="utf-8", errors="replace") as f:
+        with open(path, "r", encoding="utf-8-sig", errors="replace") as f:  # -sig: skip a byte-order mark
             for lineno, line in enumerate(f, start=1):
                 if line.strip():
                     break
@@ -85,7 +91,11 @@ def _reader(fmt: str) -> Callable[..., Motion]:
         from motionsynth.formats.arrays import read_arrays
 
         return read_arrays
-    raise ValueError(f"unknown format {fmt!r}; known: {', '.join(FORMATS)}")
+    if fmt == "amass":
+        from motionsynth.formats.amass import read_amass
+
+        return read_amass
+    raise FormatError(f"unknown format {fmt!r}; known: {', '.join(FORMATS)}")
 
 
 def load(path: str | Path, format: str | None = None, **kw: Any) -> Motion:
@@ -95,7 +105,7 @@ def load(path: str | Path, format: str | None = None, **kw: Any) -> Motion:
         path: the file.
         format: one of :data:`FORMATS`, default detected by :func:`detect_format`.
         **kw: passed to the reader (e.g. ``unit=``/``up=`` for BVH, ``skeleton=``/``fps=`` for arrays,
-            ``action=`` for exp-map tables).
+            ``action=`` for exp-map tables, ``body_model=`` for AMASS, where it is required).
     """
     path = Path(path).expanduser()
     if not path.exists():
@@ -103,7 +113,17 @@ def load(path: str | Path, format: str | None = None, **kw: Any) -> Motion:
     if path.is_dir():
         raise IsADirectoryError(f"{path} is a folder: use load_directory (CLI: inspect/export take files and "
                                 "folders)")
-    return _reader(format or detect_format(path))(path, **kw)
+    fmt = format or detect_format(path)
+    if kw.get("body_model") is not None and fmt != "amass":
+        raise FormatError(f"{path}: body_model= applies to AMASS .npz clips; this file reads as {fmt}")
+    kw = {k: v for k, v in kw.items() if not (k == "body_model" and v is None)}
+    reader = _reader(fmt)
+    try:
+        return reader(path, **kw)
+    except (FileNotFoundError, IsADirectoryError):
+        raise
+    except OSError as e:  # unreadable (permissions, I/O): the user's file, one line
+        raise FormatError(f"{path}: cannot read the file ({e.strerror or e})") from None
 
 
 @dataclass
@@ -148,7 +168,7 @@ def load_directory(path: str | Path, format: str | None = None, progress: bool =
         if f.suffix.lower() in MOTION_SUFFIXES:
             candidates.append(f)
         elif f.suffix.lower() == ".json" and f.with_suffix(".bvh").is_file():
-            continue  # a clip's label file: bandai_labels reads it
+            continue  # a clip's label file: formats.bandai.labels reads it
         else:
             report.skipped.append((f, f"not a motion file ({f.suffix or 'no suffix'}; readable are "
                                       f"{', '.join(MOTION_SUFFIXES)})"))
@@ -163,7 +183,7 @@ def load_directory(path: str | Path, format: str | None = None, progress: bool =
             fmt = format or detect_format(f)
             accepted = inspect.signature(_reader(fmt)).parameters
             report.motions.append(load(f, format=fmt, **{k: v for k, v in kw.items() if k in accepted}))
-        except (FormatError, MotionError, SkeletonError, ValueError, OSError) as e:
+        except (MotionsynthError, ValueError, OSError) as e:
             reason = str(e)
             if reason.startswith(str(f)):  # the messages name the file already; keep what follows
                 reason = reason[len(str(f)):].lstrip(": ")

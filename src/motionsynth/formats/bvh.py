@@ -23,11 +23,11 @@ The canonical :class:`~motionsynth.motion.Motion` is in metres, right-handed, Y 
 
 from __future__ import annotations
 
-import functools
 import hashlib
 import json
 import re
 import warnings
+from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping, Sequence
@@ -35,8 +35,9 @@ from typing import Mapping, Sequence
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from motionsynth.formats import bandai
 from motionsynth.formats.expmap import FormatError
-from motionsynth.motion import Motion
+from motionsynth.motion import MAX_FPS, MIN_FPS, Motion
 from motionsynth.skeleton import Skeleton, derive_parts
 
 #: Metres per file unit, by name.
@@ -44,10 +45,6 @@ UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001, "inch": 0.0254}
 _CHANNELS = {c.lower(): c for c in ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")}
 # (x, y, z) of a right-handed Z-up file -> (x, z, -y): right-handed, Y up.
 _Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
-#: The joints of the Bandai-Namco-Research-Motiondataset BVH files (without the static ``joint_Root``).
-BANDAI_JOINTS = ("Hips", "Spine", "Chest", "Neck", "Head", "Shoulder_L", "UpperArm_L", "LowerArm_L", "Hand_L",
-                 "Shoulder_R", "UpperArm_R", "LowerArm_R", "Hand_R", "UpperLeg_L", "LowerLeg_L", "Foot_L", "Toes_L",
-                 "UpperLeg_R", "LowerLeg_R", "Foot_R", "Toes_R")
 
 
 # ============================================================================================== hierarchy
@@ -129,31 +126,38 @@ def read_bvh(path: str | Path, labels: Mapping[str, str] | None = None, unit: st
     path = Path(path)
     if up not in ("y", "z"):
         raise ValueError(f"up must be 'y' or 'z', got {up!r}")
-    text = path.read_text(encoding="utf-8", errors="replace")
+    text = path.read_text(encoding="utf-8-sig", errors="replace")  # -sig: a byte-order mark (Windows) is dropped
     lines = text.splitlines()
     motion_line = next((i for i, line in enumerate(lines) if line.strip().upper() == "MOTION"), None)
     if motion_line is None:
         raise FormatError(f"{path}: no MOTION line (the file must have a HIERARCHY then a MOTION section)")
     joints = _parse_hierarchy(path, lines[:motion_line])
-    channels, frame_time = _parse_motion(path, lines, motion_line, sum(len(j.channels) for j in joints))
+    channels, frame_time, frame_lines = _parse_motion(path, lines, motion_line,
+                                                      sum(len(j.channels) for j in joints))
 
-    local_t, local_r = _local_transforms(joints, channels)
-    world_p, _ = _world_transforms(joints, local_t, local_r)  # (T, H, 3) file units and axes
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow is refused below, by line
+        local_t, local_r = _local_transforms(joints, channels)
+        world_p, _ = _world_transforms(joints, local_t, local_r)  # (T, H, 3) file units and axes
 
     static_root = not keep_static_root and _is_static_root(joints, channels)
     include = [h for h, j in enumerate(joints)
                if not (j.end_site and not np.any(j.offset)) and not (static_root and h == 0)]
     if up == "z":
         world_p = world_p @ _Z_UP_TO_Y_UP.T
-    scale = _unit_scale(path, unit, world_p[:, include])
-    positions = (world_p[:, include] * scale).astype(np.float32)
+    with np.errstate(over="ignore", invalid="ignore"):
+        scale = _unit_scale(path, unit, world_p[:, include])
+        positions = (world_p[:, include] * scale).astype(np.float32)
+    if not np.isfinite(positions).all():
+        row = int(np.argwhere(~np.isfinite(positions))[0, 0])
+        raise FormatError(f"{path}: line {frame_lines[row]}: the values of frame {row} put joints beyond any "
+                          "finite position (overflow)")
 
     skeleton = _skeleton_from(joints, include, world_p, scale, up)
     fixed = {0: tuple(float(v) for v in channels[0, : len(joints[0].channels)])} if static_root else {}
     hierarchy = BVHHierarchy(tuple(joints), tuple(include), float(scale), up, fixed, frame_time)
     fps = _fps_from_frame_time(frame_time)
     if labels is None:
-        labels = bandai_labels(path)
+        labels = bandai.labels(path)
     return Motion(positions, skeleton, fps, labels=dict(labels), source=str(path), format="bvh",
                   extras={"bvh_hierarchy": hierarchy})
 
@@ -201,29 +205,53 @@ def _parse_hierarchy(path: Path, lines: Sequence[str]) -> list[BVHJoint]:
             vals.append(v)
         return vals
 
-    def body(name: str, parent: int, opened_at: int, end_site: bool = False) -> None:
+    # The blocks still open, innermost last: the parser is a loop over this stack, not a recursion, so a
+    # hierarchy nested thousands deep parses like any other.
+    stack: list[dict] = []
+    opened_lines: list[int] = []  # the line that opens each entry of `joints`
+
+    def open_block(name: str, parent: int, opened_at: int, end_site: bool = False) -> None:
         tok, no = take("'{'")
         if tok != "{":
             raise err(f"expected '{{' to open {name!r}, found {tok!r}", no)
-        index = len(joints)
-        offset: list[float] | None = None
-        chans: tuple[str, ...] | None = None
+        stack.append({"name": name, "parent": parent, "opened_at": opened_at, "end_site": end_site,
+                      "index": len(joints), "offset": None, "channels": None})
+        opened_lines.append(opened_at)
         joints.append(BVHJoint(name, parent, (0.0, 0.0, 0.0), (), end_site))
-        while True:
+
+    def close_block(b: dict) -> None:
+        name, end_site = b["name"], b["end_site"]
+        if b["offset"] is None:
+            raise err(f"{'End Site of ' + name[:-4] if end_site else repr(name)} has no OFFSET", b["opened_at"])
+        if b["channels"] is None and not end_site:
+            raise err(f"joint {name!r} has no CHANNELS line", b["opened_at"])
+        joints[b["index"]] = BVHJoint(name, b["parent"], tuple(b["offset"]), b["channels"] or (), end_site)
+
+    def parse_blocks() -> None:
+        while stack:
+            b = stack[-1]
+            name, end_site = b["name"], b["end_site"]
             if pos >= len(stream):
-                raise err(f"missing '}}' closing {name!r} (opened at line {opened_at})", stream[-1][1])
+                raise err(f"missing '}}' closing {name!r} (opened at line {b['opened_at']})", stream[-1][1])
             tok, no = take("'}'")
             key = tok.upper()
             if tok == "}":
-                break
-            if key == "OFFSET":
-                offset = floats(3, "OFFSET", no)
+                stack.pop()
+                close_block(b)
+            elif key == "OFFSET":
+                if b["offset"] is not None:
+                    raise err(f"a second OFFSET in {'End Site of ' if end_site else ''}{name!r}", no)
+                b["offset"] = floats(3, "OFFSET", no)
             elif key == "CHANNELS" and not end_site:
+                if b["channels"] is not None:
+                    raise err(f"a second CHANNELS line in {name!r}", no)
                 ntok, nno = take("a channel count")
                 try:
                     n = int(ntok)
                 except ValueError:
                     raise err(f"CHANNELS needs a count, found {ntok!r}", nno) from None
+                if not 0 <= n <= len(_CHANNELS):
+                    raise err(f"CHANNELS count must be 0 to {len(_CHANNELS)}, found {n}", nno)
                 names = []
                 for _ in range(n):
                     ctok, cno = take("a channel name")
@@ -233,26 +261,21 @@ def _parse_hierarchy(path: Path, lines: Sequence[str]) -> list[BVHJoint]:
                     names.append(canonical)
                 if len(set(names)) != len(names):
                     raise err(f"joint {name!r} lists a channel twice: {' '.join(names)}", nno)
-                chans = tuple(names)
+                b["channels"] = tuple(names)
             elif key == "JOINT" and not end_site:
                 child = " ".join(rest_of_line(no))
                 if not child:
                     raise err("JOINT without a name", no)
-                body(child, index, no)
+                open_block(child, b["index"], no)
             elif key == "END" and not end_site:
                 site, sno = take("'Site'")
                 if site.upper() != "SITE":
                     raise err(f"expected 'End Site', found 'End {site}'", sno)
-                body(f"{name}_end", index, no, end_site=True)
+                open_block(f"{name}_end", b["index"], no, end_site=True)
             elif key in ("ROOT", "MOTION", "HIERARCHY"):
                 raise err(f"unexpected {tok!r} inside {name!r}: a '}}' is missing before it", no)
             else:
                 raise err(f"unexpected {tok!r} in {'End Site of ' if end_site else ''}{name!r}", no)
-        if offset is None:
-            raise err(f"{'End Site of ' + name[:-4] if end_site else repr(name)} has no OFFSET", opened_at)
-        if chans is None and not end_site:
-            raise err(f"joint {name!r} has no CHANNELS line", opened_at)
-        joints[index] = BVHJoint(name, parent, tuple(offset), chans or (), end_site)
 
     tok, no = take("HIERARCHY")
     if tok.upper() != "HIERARCHY":
@@ -263,21 +286,26 @@ def _parse_hierarchy(path: Path, lines: Sequence[str]) -> list[BVHJoint]:
     root_name = " ".join(rest_of_line(no))
     if not root_name:
         raise err("ROOT without a name", no)
-    body(root_name, -1, no)
+    open_block(root_name, -1, no)
+    parse_blocks()
     if pos < len(stream):
         tok, no = stream[pos]
         if tok == "}":
             raise err("one '}' too many after the ROOT's block", no)
         raise err(f"unexpected {tok!r} after the ROOT's block (one ROOT per file)", no)
-    names = [j.name for j in joints]
-    dup = sorted({n for n in names if names.count(n) > 1})
+    counts = Counter(j.name for j in joints)
+    dup = sorted(n for n, c in counts.items() if c > 1)
     if dup:
-        raise FormatError(f"{path}: joint names occur twice: {', '.join(dup)}")
+        first: dict[str, int] = {}
+        second = next(h for h, j in enumerate(joints) if first.setdefault(j.name, h) != h)
+        raise FormatError(f"{path}: line {opened_lines[second]}: joint names occur twice: {', '.join(dup)}")
     return joints
 
 
-def _parse_motion(path: Path, lines: Sequence[str], motion_line: int, num_channels: int) -> tuple[np.ndarray, float]:
-    """(T, C) channel values and the frame time from the MOTION section (``motion_line`` is 0-based)."""
+def _parse_motion(path: Path, lines: Sequence[str], motion_line: int, num_channels: int
+                  ) -> tuple[np.ndarray, float, list[int]]:
+    """(T, C) channel values, the frame time and the (1-based) line of every frame, from the MOTION section
+    (``motion_line`` is 0-based)."""
     rest = [(i + 1, line.strip()) for i, line in enumerate(lines[motion_line + 1:], start=motion_line + 1)]
     rest = [(no, line) for no, line in rest if line]
     if len(rest) < 2:
@@ -299,6 +327,10 @@ def _parse_motion(path: Path, lines: Sequence[str], motion_line: int, num_channe
         frame_time = float("nan")
     if not (np.isfinite(frame_time) and frame_time > 0):
         raise FormatError(f"{path}: line {tno}: Frame Time must be a positive number of seconds, got {m.group(1)!r}")
+    if not MIN_FPS <= 1.0 / frame_time <= MAX_FPS:
+        raise FormatError(f"{path}: line {tno}: Frame Time {m.group(1)} s means {1.0 / frame_time:g} frames per "
+                          f"second, outside {MIN_FPS:g}-{MAX_FPS:g}: the file is corrupt, or its frame time is not "
+                          "in seconds")
     data = rest[2:]
     if frames <= 0:
         raise FormatError(f"{path}: line {fno}: the file has {frames} frames; a motion needs at least one")
@@ -327,7 +359,7 @@ def _parse_motion(path: Path, lines: Sequence[str], motion_line: int, num_channe
     if bad.any():
         row = int(np.argwhere(bad)[0, 0])
         raise FormatError(f"{path}: line {data[row][0]} holds NaN or infinite values (frame {row})")
-    return values, frame_time
+    return values, frame_time, [no for no, _ in data]
 
 
 def _local_transforms(joints: Sequence[BVHJoint], channels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -429,46 +461,8 @@ def _skeleton_from(joints: Sequence[BVHJoint], include: Sequence[int], world: np
             off = world[0, h]
         offsets.append(off * scale)
     key = json.dumps([names, parents]).encode()
-    name = "bandai21" if tuple(names) == BANDAI_JOINTS else f"bvh-{hashlib.sha1(key).hexdigest()[:8]}"
+    name = bandai.SKELETON_NAME if tuple(names) == bandai.JOINTS else f"bvh-{hashlib.sha1(key).hexdigest()[:8]}"
     return Skeleton(name, names, parents, np.array(offsets, np.float32), derive_parts(names, parents))
-
-
-# ---------------------------------------------------------------------------------------------- labels
-_BANDAI_NAME = re.compile(r"^dataset-\d+_(?P<content>.+)_(?P<style>[^_]+)_(?P<id>\d+)$")
-
-
-def bandai_labels(path: str | Path) -> dict[str, str]:
-    """``{"action", "style"}`` of a Bandai-Namco clip from its JSON and ``../cfg`` label lists, else from its
-    file name ``dataset-2_{content}_{style}_{id}.bvh``; ``{}`` for other files.
-
-    Raises:
-        FormatError: the JSON beside the file is unreadable or indexes outside the label lists.
-    """
-    path = Path(path)
-    side = path.with_suffix(".json")
-    cfg = path.parent.parent / "cfg"
-    if side.is_file() and (cfg / "content_label.txt").is_file() and (cfg / "style_label.txt").is_file():
-        try:
-            record = json.loads(side.read_text(encoding="utf-8"))
-            content, style = int(record["content"]), int(record["style"])
-        except (ValueError, KeyError, TypeError) as e:
-            raise FormatError(f"{side}: expected {{\"content\": i, \"style\": k}} ({e})") from None
-        contents, styles = _label_list(cfg / "content_label.txt"), _label_list(cfg / "style_label.txt")
-        if not (0 <= content < len(contents) and 0 <= style < len(styles)):
-            raise FormatError(f"{side}: content {content} / style {style} outside the {len(contents)} / "
-                              f"{len(styles)} labels of {cfg}")
-        return {"action": contents[content], "style": styles[style]}
-    m = _BANDAI_NAME.match(path.stem)
-    if m:
-        return {"action": m["content"], "style": m["style"]}
-    return {}
-
-
-@functools.lru_cache(maxsize=16)
-def _label_list(path: Path) -> tuple[str, ...]:
-    """Label names of a Bandai cfg file, ``dataset-2_walk`` -> ``walk``."""
-    lines = [line.strip() for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
-    return tuple(re.sub(r"^dataset-\d+_", "", line) for line in lines)
 
 
 # ============================================================================================== writing
@@ -577,25 +571,36 @@ def _default_layout(skeleton: Skeleton, order: str, free: np.ndarray) -> list[_O
     position = ("Xposition", "Yposition", "Zposition")
     out: list[_OutJoint] = []
     where: dict[int, int] = {}
+    children = _children(skeleton.parents)
     for j in _preorder(skeleton):
         p = skeleton.parents[j]
         chans = position + rot if free[j] else rot
         rest = np.zeros(3) if p < 0 else skeleton.offsets[j].astype(np.float64)
         where[j] = len(out)
         out.append(_OutJoint(skeleton.joint_names[j], where[p] if p >= 0 else -1, j, chans, rest))
-        if not skeleton.children(j):
+        if not children[j]:
             out.append(_OutJoint(f"{skeleton.joint_names[j]}_end", where[j], None, (), np.zeros(3), True))
     return out
 
 
 def _preorder(skeleton: Skeleton) -> list[int]:
     """Depth-first order, children in index order: the order BVH nests joints in."""
+    children = _children(skeleton.parents)
     order, stack = [], [skeleton.root]
     while stack:
         j = stack.pop()
         order.append(j)
-        stack.extend(reversed(skeleton.children(j)))
+        stack.extend(reversed(children[j]))
     return order
+
+
+def _children(parents: Sequence[int]) -> list[list[int]]:
+    """Children of every joint, in index order."""
+    out: list[list[int]] = [[] for _ in parents]
+    for j, p in enumerate(parents):
+        if p >= 0:
+            out[p].append(j)
+    return out
 
 
 def _layout_from_hierarchy(h: BVHHierarchy, order: str | None) -> list[_OutJoint]:
@@ -643,13 +648,15 @@ def _fit_channels(layout: list[_OutJoint], pos: np.ndarray, scale: float) -> lis
         return [c for c in children[k] if layout[c].skel is not None and not layout[c].free]
 
     def beyond(c: int) -> list[int]:
-        """The first joints with a bone below a zero-length joint c (through chains of zero-length ones)."""
-        out = []
-        for g in rigid_children(c):
+        """The first joints with a bone below a zero-length joint c (through chains of zero-length ones), depth
+        first in child order; a loop over a stack, so that long chains need no deep recursion."""
+        out, stack = [], list(reversed(rigid_children(c)))
+        while stack:
+            g = stack.pop()
             if np.linalg.norm(layout[g].rest) > 1e-9:
                 out.append(g)
             elif not layout[g].end_site:
-                out.extend(beyond(g))
+                stack.extend(reversed(rigid_children(g)))
         return out
 
     def targets(k: int) -> tuple[list[int], list[int]]:
@@ -805,19 +812,21 @@ def _write_file(path: Path, layout: list[_OutJoint], values: list[np.ndarray], f
     fmt = f"{{:.{precision}f}}"
     out: list[str] = ["HIERARCHY"]
 
-    def emit(k: int, depth: int) -> None:
+    stack = [(0, 0, False)]  # (joint, depth, its closing brace): depth first without recursion
+    while stack:
+        k, depth, closing = stack.pop()
         j, pad = layout[k], "\t" * depth
+        if closing:
+            out.append(f"{pad}}}")
+            continue
         offset = " ".join(fmt.format(v) for v in j.rest / scale)
         if j.end_site:
             out.extend([f"{pad}End Site", f"{pad}{{", f"{pad}\tOFFSET {offset}", f"{pad}}}"])
-            return
+            continue
         out.extend([f"{pad}{'ROOT' if j.parent < 0 else 'JOINT'} {j.name}", f"{pad}{{", f"{pad}\tOFFSET {offset}",
                     f"{pad}\tCHANNELS {len(j.channels)} {' '.join(j.channels)}"])
-        for c in children[k]:
-            emit(c, depth + 1)
-        out.append(f"{pad}}}")
-
-    emit(0, 0)
+        stack.append((k, depth, True))
+        stack.extend((c, depth + 1, False) for c in reversed(children[k]))
     table = np.concatenate(values, axis=1)
     out += ["MOTION", f"Frames: {table.shape[0]}", f"Frame Time: {1.0 / fps:.10g}"]
     table = np.where(np.abs(table) < 0.5 * 10.0 ** -precision, 0.0, table)  # no "-0.000000"

@@ -13,18 +13,20 @@ from typing import Sequence
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from motionsynth.motion import Motion
+from motionsynth.errors import FormatError
+from motionsynth.motion import Motion, check_frame_rate
 from motionsynth.skeleton import Skeleton
 
 
-class FormatError(ValueError):
-    """A motion file is malformed; the message names the file and the line or frame."""
 
+def read_float_table(path: Path, columns: int, with_lines: bool = False) -> np.ndarray:
+    """(T, columns) float64 from a comma-separated text file, refusing short rows, junk and NaN by line.
 
-def read_float_table(path: Path, columns: int) -> np.ndarray:
-    """(T, columns) float64 from a comma-separated text file, refusing short rows, junk and NaN by line."""
+    A UTF-8 byte-order mark (as Windows editors write) is skipped. With ``with_lines``, returns
+    ``(table, lines)``: also the 1-based line number of every row.
+    """
     rows, linenos = [], []
-    with open(path, "r", encoding="utf-8", errors="replace") as f:
+    with open(path, "r", encoding="utf-8-sig", errors="replace") as f:
         for lineno, line in enumerate(f, start=1):
             line = line.strip()
             if not line:
@@ -44,16 +46,30 @@ def read_float_table(path: Path, columns: int) -> np.ndarray:
             bad = next((x for x in fields if not _is_float(x)), None)
             if bad is not None:
                 raise FormatError(f"{path}: line {lineno} holds a non-number {bad.strip()!r}") from None
-        raise
+        raise FormatError(f"{path}: a line holds a value that is not a number") from None
     finite = np.isfinite(table).all(axis=1)
     if not finite.all():
         raise FormatError(f"{path}: line {linenos[int(np.argmin(finite))]} holds NaN or infinite values")
-    return table
+    return (table, linenos) if with_lines else table
+
+
+def check_finite_positions(path: Path, xyz: np.ndarray, linenos: Sequence[int]) -> np.ndarray:
+    """(T, J, 3) positions as float32, or a `FormatError` naming the line of the first frame whose values put a
+    joint beyond any finite position (a rotation or translation too large to be a motion)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        xyz32 = np.asarray(xyz).astype(np.float32)
+    finite = np.isfinite(xyz32).reshape(len(xyz32), -1).all(axis=1)
+    if not finite.all():
+        row = int(np.argmin(finite))
+        raise FormatError(f"{path}: line {linenos[row]}: the values of frame {row} put joints beyond any finite "
+                          "position (overflow)")
+    return xyz32
 
 
 def _is_float(x: str) -> bool:
+    """Whether numpy reads ``x`` as a float (as the table is parsed; Python's float() takes more, e.g. "1_0")."""
     try:
-        float(x)
+        np.array([x], dtype=np.float64)
         return True
     except ValueError:
         return False
@@ -72,6 +88,12 @@ def expmap_forward_kinematics(rotvecs: np.ndarray, root_position: np.ndarray, of
         (T, J, 3) positions.
     """
     T, J, _ = rotvecs.shape
+    with np.errstate(over="ignore", invalid="ignore"):  # readers refuse what overflows, by line
+        return _forward_kinematics(rotvecs, root_position, offsets, parents, T, J)
+
+
+def _forward_kinematics(rotvecs: np.ndarray, root_position: np.ndarray, offsets: np.ndarray,
+                        parents: Sequence[int], T: int, J: int) -> np.ndarray:
     local = Rotation.from_rotvec(rotvecs.reshape(-1, 3)).as_matrix().reshape(T, J, 3, 3)
     xyz = np.zeros((T, J, 3))
     rot = np.zeros((T, J, 3, 3))
@@ -143,10 +165,12 @@ def read_cmu_expmap(path: str | Path, action: str | None = None, fps: float = CM
     The action defaults to the name of the folder the file sits in (``train/walking/walking_1.txt``).
     """
     path = Path(path)
-    table = read_float_table(path, 3 + 3 * len(CMU_PARENTS))
+    fps = check_frame_rate(fps, f"{path}: fps", FormatError)
+    table, linenos = read_float_table(path, 3 + 3 * len(CMU_PARENTS), with_lines=True)
     root = table[:, 0:3] * CMU_UNIT_M
     rotvecs = table[:, 3:].reshape(len(table), len(CMU_PARENTS), 3)
     xyz = expmap_forward_kinematics(rotvecs, root, CMU_SKELETON.offsets.astype(np.float64), CMU_PARENTS)
+    xyz = check_finite_positions(path, xyz, linenos)
     action = action if action is not None else path.parent.name
-    return Motion(xyz.astype(np.float32), CMU_SKELETON, fps, labels={"action": action} if action else {},
+    return Motion(xyz, CMU_SKELETON, fps, labels={"action": action} if action else {},
                   source=str(path), format="cmu-expmap")

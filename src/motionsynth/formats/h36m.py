@@ -7,6 +7,23 @@ Martinez loader; its root translation is the ``posInd`` of the Matlab ``exp2xyz.
 root is translated: the Python port of Martinez indexes positions with ``rotInd`` and so adds a few millimetres
 of rotation values to other bones; later loaders (Mao et al.) use the root translation alone, as we do.
 
+**The root's six numbers are per-frame changes, not an absolute pose.** Every file's first frame is exactly zero;
+``[0:3]`` is the root's step since the previous frame expressed in the body's own frame (in ``walking_1`` its
+forward component stays at +13 to +18 mm a frame while the subject walks back and forth across the room) and
+``[3:6]`` the root's rotation since the previous frame. Martinez et al.'s ``revert_coordinate_space``
+(``src/forward_kinematics.py`` of una-dinosauria/human-motion-prediction, ported from Jain et al.'s
+``revertCoordinateSpace.m``) accumulates them into a trajectory, and so does :func:`h36m_root_trajectory`: with
+``R_prev = I`` and ``T_prev = 0`` before the first frame, for every frame ``t``
+
+    ``R_t = expmap(r_t) @ R_prev``,  ``T_t = T_prev + R_prev^T @ d_t``,  then ``R_prev, T_prev = R_t, T_t``
+
+(``r_t`` = ``[3:6]``, ``d_t`` = ``[0:3]``; matrices act on row vectors as in the loaders' forward kinematics, so
+``R_prev^T @ d_t`` is the step turned from the body's frame of the previous frame into the world). ``R_t`` and
+``T_t`` are the root's rotation and position in forward kinematics. A constant step ``s`` along the body's
+forward axis (+Z) with a constant turn ``a`` about the vertical traces a circle of radius ``s / (2 sin(a / 2))``.
+The prediction protocols (Mao et al., HisRepItself, siMLPe) zero the six numbers instead ("global translation and
+rotation removed"): ``root="zero"`` reads a file their way.
+
 Forward kinematics uses the published parents and bone offsets (mm) with the row-vector rule of the loaders
 (``xyz_j = offset_j @ R_parent + xyz_parent``, see :func:`~motionsynth.formats.expmap.expmap_forward_kinematics`).
 The rest pose has Y up (legs along -Y, spine along +Y, toes along +Z); the loaders swap Y and Z only to plot.
@@ -23,8 +40,11 @@ from typing import Iterable
 
 import numpy as np
 
-from motionsynth.formats.expmap import FormatError, expmap_forward_kinematics, read_float_table
-from motionsynth.motion import Motion
+from scipy.spatial.transform import Rotation
+
+from motionsynth.formats.expmap import (FormatError, check_finite_positions, expmap_forward_kinematics,
+                                        read_float_table)
+from motionsynth.motion import Motion, check_frame_rate
 from motionsynth.skeleton import Skeleton
 
 H36M_FPS = 50.0
@@ -73,26 +93,74 @@ _H36M_PARTS["lower_body"] = tuple(sorted((0,) + _H36M_PARTS["left_leg"] + _H36M_
 H36M_SKELETON = Skeleton("h36m32", H36M_JOINT_NAMES, H36M_PARENTS, H36M_OFFSETS_MM / 1000.0, _H36M_PARTS)
 
 
-def h36m_forward_kinematics(table: np.ndarray) -> np.ndarray:
-    """(T, 32, 3) joint positions in metres from (T, 99) frames of the exp-map format."""
+#: How a reader treats the root's six numbers: accumulated into a trajectory, or zeroed as the prediction protocols.
+H36M_ROOT_MODES = ("trajectory", "zero")
+
+
+def h36m_root_trajectory(table: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The root's rotation and position at every frame from the per-frame changes in columns 0:6 (the rule of
+    Martinez et al.'s ``revert_coordinate_space``, module docstring).
+
+    Returns:
+        ``(rotations, positions)``: (T, 3, 3) rotation matrices (row-vector convention of the loaders) and (T, 3)
+        positions in the units of the file (mm).
+    """
+    table = np.asarray(table, np.float64)
+    with np.errstate(over="ignore", invalid="ignore"):
+        steps = Rotation.from_rotvec(table[:, 3:6]).as_matrix()
+    rotations = np.empty((len(table), 3, 3))
+    positions = np.empty((len(table), 3))
+    r_prev, t_prev = np.eye(3), np.zeros(3)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for t in range(len(table)):
+            r_now = steps[t] @ r_prev
+            t_now = t_prev + r_prev.T @ table[t, 0:3]
+            rotations[t], positions[t] = r_now, t_now
+            r_prev, t_prev = r_now, t_now
+    return rotations, positions
+
+
+def h36m_forward_kinematics(table: np.ndarray, root: str = "trajectory") -> np.ndarray:
+    """(T, 32, 3) joint positions in metres from (T, 99) frames of the exp-map format.
+
+    ``root="trajectory"`` accumulates the root's per-frame changes (:func:`h36m_root_trajectory`);
+    ``root="zero"`` zeroes them (columns 0:6), as the prediction protocols' loaders do.
+    """
     table = np.asarray(table, np.float64)
     if table.ndim != 2 or table.shape[1] != H36M_COLUMNS:
         raise ValueError(f"H3.6M frames have shape (T, {H36M_COLUMNS}), got {table.shape}")
-    rotvecs = table[:, 3:].reshape(len(table), len(H36M_PARENTS), 3)
-    xyz_mm = expmap_forward_kinematics(rotvecs, table[:, 0:3], H36M_OFFSETS_MM, H36M_PARENTS)
-    return xyz_mm / 1000.0
+    if root not in H36M_ROOT_MODES:
+        raise ValueError(f"root must be one of {', '.join(H36M_ROOT_MODES)}, got {root!r}")
+    rotvecs = table[:, 3:].reshape(len(table), len(H36M_PARENTS), 3).copy()
+    if root == "zero":
+        rotvecs[:, 0] = 0.0
+        translation = np.zeros((len(table), 3))
+    else:
+        rotations, translation = h36m_root_trajectory(table)
+        finite = np.isfinite(rotations).all(axis=(1, 2))
+        rotvecs[:, 0] = np.inf  # where the changes overflowed; the readers name the first such frame
+        if finite.any():
+            rotvecs[finite, 0] = Rotation.from_matrix(rotations[finite]).as_rotvec()
+    xyz_mm = expmap_forward_kinematics(rotvecs, translation, H36M_OFFSETS_MM, H36M_PARENTS)
+    with np.errstate(over="ignore", invalid="ignore"):
+        return xyz_mm / 1000.0
 
 
 def read_h36m(path: str | Path, action: str | None = None, subject: str | None = None,
-              fps: float = H36M_FPS) -> Motion:
+              fps: float = H36M_FPS, root: str = "trajectory") -> Motion:
     """Read one Human3.6M exp-map file (99 floats a frame) into metres, Y up, at 50 Hz.
 
     The action defaults to the file name without its take number (``walking_1.txt`` -> ``walking``), the
-    subject to the folder name when it looks like one (``S1``).
+    subject to the folder name when it looks like one (``S1``). ``root="trajectory"`` (default) accumulates the
+    root's per-frame changes into its path (module docstring); ``root="zero"`` drops them, as the prediction
+    protocols do.
     """
     path = Path(path)
-    table = read_float_table(path, H36M_COLUMNS)
-    xyz = h36m_forward_kinematics(table)
+    fps = check_frame_rate(fps, f"{path}: fps", FormatError)
+    if root not in H36M_ROOT_MODES:
+        raise FormatError(f"{path}: root must be one of {', '.join(H36M_ROOT_MODES)}, got {root!r}")
+    table, linenos = read_float_table(path, H36M_COLUMNS, with_lines=True)
+    xyz = check_finite_positions(path, h36m_forward_kinematics(table, root), linenos)
     labels = {}
     action = action if action is not None else re.sub(r"_\d+$", "", path.stem)
     if action:
@@ -101,17 +169,18 @@ def read_h36m(path: str | Path, action: str | None = None, subject: str | None =
                                                    else None)
     if subject:
         labels["subject"] = subject
-    return Motion(xyz.astype(np.float32), H36M_SKELETON, fps, labels=labels, source=str(path), format="h36m-expmap")
+    return Motion(xyz, H36M_SKELETON, fps, labels=labels, source=str(path), format="h36m-expmap")
 
 
 def read_h36m_dir(root: str | Path, subjects: Iterable[str] | None = None,
-                  actions: Iterable[str] | None = None) -> list[Motion]:
+                  actions: Iterable[str] | None = None, root_mode: str = "trajectory") -> list[Motion]:
     """Every ``<root>/<subject>/<action>_<take>.txt`` of a Human3.6M exp-map copy, with action and subject labels.
 
     Args:
         root: the folder holding ``S1/``, ``S5/`` ... ``S11/``.
         subjects: subjects to read (default all seven of the benchmark: S1, S5-S9, S11).
         actions: actions to read (default the 15 of the benchmark).
+        root_mode: ``"trajectory"`` or ``"zero"``, the ``root`` of :func:`read_h36m`.
     Raises:
         FormatError: a subject folder is missing, or no file matched (the message says what was looked for).
     """
@@ -129,7 +198,7 @@ def read_h36m_dir(root: str | Path, subjects: Iterable[str] | None = None,
         for f in sorted((root / subject).glob("*.txt")):
             action = re.sub(r"_\d+$", "", f.stem).lower()
             if action in actions:
-                motions.append(read_h36m(f, action=action, subject=subject))
+                motions.append(read_h36m(f, action=action, subject=subject, root=root_mode))
     if not motions:
         raise FormatError(f"{root}: no <action>_<take>.txt files of actions {', '.join(actions)} for subjects "
                           f"{', '.join(subjects)}")

@@ -155,10 +155,10 @@ def _load_motion_file(path: Path, limits: Limits, display: str) -> Motion:
         raise UploadError(413, f"file: {display} describes more data than the server can hold") from None
     except USER_ERRORS as e:
         raise UploadError(400, f"file: cannot read {display}: {_without_path(str(e), path, display)}") from None
-    except Exception as e:  # any reader failure on hostile bytes is the file's fault, not the server's
-        log.info("reader failed on %s: %r", display, e)
-        raise UploadError(400, f"file: cannot read {display}: {type(e).__name__}: "
-                               f"{_without_path(str(e), path, display)}") from None
+    except Exception as e:  # a reader bug (tests/fuzz hunts them): still the file's 400, never a 500
+        log.warning("reader failed unexpectedly on %s", display, exc_info=True)
+        raise UploadError(400, f"file: cannot read {display}: the reader failed unexpectedly ({type(e).__name__}: "
+                               f"{_without_path(str(e), path, display)})") from None
     if not isinstance(motion, Motion):
         raise UploadError(400, f"file: {display} did not hold a motion")
     if motion.num_frames > limits.max_frames:
@@ -181,6 +181,8 @@ def _validation_message(errors: list[dict[str, Any]]) -> str:
         loc = [str(x) for x in err.get("loc", ()) if x not in ("body", "query", "path")]
         # Drop pydantic's union branch names ("str", "list[list[bool]]") from the location.
         loc = [x for x in loc if not re.fullmatch(r"[a-z]+\[.*\]|str|int|bool|float", x)]
+        # A client's odd key ("", "\n", "a b") is quoted, so that the detail stays one readable line.
+        loc = [x if x and x.isprintable() and x == x.strip() else repr(x) for x in loc]
         parts.append(f"{'.'.join(loc) or 'request'}: {err.get('msg', 'invalid')}")
     return "; ".join(parts)
 
@@ -346,7 +348,7 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
         """Turn a mask text (``predict:25``, ``inbetween:10:30``, ``joints:left_arm@30-90``, ...) into the
         (T, J) mask of a motion, for the page to show and edit."""
         item = store.get(body.motion_id)
-        mask = _parse_spec(body.spec, item.motion, body.seed)
+        mask = _parse_spec(body.spec, item.motion, body.seed, field="spec")
         return schemas.MaskResponse(spec=body.spec, frames=mask.shape[0], joints=mask.shape[1],
                                     mask=mask_to_rows(mask), given_fraction=float(mask.mean()))
 
@@ -460,13 +462,14 @@ def _write_motion(motion: Motion, fmt: str, workdir: Path, mask: np.ndarray | No
         path.unlink(missing_ok=True)
 
 
-def _parse_spec(spec: str, motion: Motion, seed: int | None = None) -> np.ndarray:
+def _parse_spec(spec: str, motion: Motion, seed: int | None = None, field: str = "mask") -> np.ndarray:
+    """The (T, J) mask of a mask text; a 422 naming ``field`` (the request's field that held the text)."""
     from motionsynth.masks import parse_mask
 
     try:
         mask = parse_mask(spec, motion.num_frames, motion.skeleton, rng=seed)
     except Exception as e:  # the mask module's errors name what is wrong with the text and the clip length
-        raise HTTPException(422, f"mask: {e}") from None
+        raise HTTPException(422, f"{field}: {e}") from None
     return np.asarray(mask, bool)
 
 

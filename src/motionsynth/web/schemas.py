@@ -14,8 +14,9 @@ JobState = Literal["queued", "running", "done", "failed", "cancelled"]
 
 
 class _Strict(BaseModel):
-    # Unknown fields are refused, so a typo ("sample": 3) is an error rather than silently ignored.
-    model_config = ConfigDict(extra="forbid")
+    # Unknown fields are refused, so a typo ("sample": 3) is an error rather than silently ignored; and types are
+    # strict, so "3" is not a number, 1 not a boolean, 2.5 not a count: a client's mistake is a 422, not a guess.
+    model_config = ConfigDict(extra="forbid", strict=True)
 
 
 class SkeletonInfo(BaseModel):

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 import shutil
+import tokenize
 import uuid
 import zipfile
 from dataclasses import dataclass, field
@@ -176,7 +177,7 @@ def check_npy_header(path: Path, max_unpacked_bytes: int, display: str) -> None:
             read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
                            else np.lib.format.read_array_header_2_0)  # 3.0 differs only in the text encoding
             shape, _, dtype = read_header(f, max_header_size=10_000)
-    except (ValueError, OSError, EOFError, SyntaxError) as e:
+    except (ValueError, OSError, EOFError, SyntaxError, tokenize.TokenError) as e:  # numpy's header parser's errors
         raise UploadError(400, f"file: {display} is not a valid .npy array ({e})") from None
     if dtype.hasobject:
         raise UploadError(400, f"file: {display} holds Python objects; send a plain float array")

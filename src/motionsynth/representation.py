@@ -1,0 +1,417 @@
+"""The model's representation: joint positions <-> the (B, K, T) normalised series the network reads and writes.
+
+A window of T frames becomes root-relative joint positions with the root's own channels replaced by its
+trajectory (relative to an anchor frame's ground point, height kept), turned to a canonical heading, and
+normalised per channel so that values sit inside (-1, 1), the range of the decoder's tanh outputs. The *base* is
+the missing entries filled by interpolation in time (and never-given joints hung at their mean offsets), which the
+residual decoder builds on. :func:`to_features` and :func:`from_features` are exact inverses given the anchor.
+
+Everything here is inference code: datasets, synthesis, baselines and training import it, never the other way.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from motionsynth.skeleton import Skeleton, ancestors, topological_order
+
+
+# --------------------------------------------------------------------------------------------- features
+def anchor_frame(mask: np.ndarray, root: int) -> int:
+    """The frame whose root position anchors the trajectory: the first frame where the root is given, else 0."""
+    given = np.flatnonzero(mask[:, root])
+    return int(given[0]) if len(given) else 0
+
+
+def to_features(positions: np.ndarray, root: int, anchor: int | np.ndarray) -> np.ndarray:
+    """Model features from joint positions.
+
+    Args:
+        positions: (..., T, J, 3) metres.
+        root: root joint index.
+        anchor: frame (or (...,) frames) whose root x/z become the trajectory's origin.
+    Returns:
+        (..., T, J, 3): joints relative to the root, except the root's own entry, which holds the root position
+        relative to the anchor's ground point (x, z shifted; height y kept).
+    """
+    positions = np.asarray(positions, dtype=np.float32)
+    feats = positions - positions[..., root : root + 1, :]
+    origin = ground_origin(positions, root, anchor)
+    feats[..., root, :] = positions[..., root, :] - origin[..., None, :]
+    return feats
+
+
+def ground_origin(positions: np.ndarray, root: int, anchor: int | np.ndarray) -> np.ndarray:
+    """(..., 3) the root's ground point (x, 0, z) at the anchor frame(s) of (..., T, J, 3) positions."""
+    traj = np.asarray(positions)[..., :, root, :]
+    index = np.broadcast_to(np.asarray(anchor, np.int64), traj.shape[:-2])[..., None, None]
+    origin = np.take_along_axis(traj, index, axis=-2)[..., 0, :].copy()
+    origin[..., 1] = 0.0
+    return origin
+
+
+def from_features(features: np.ndarray, root: int, origin: np.ndarray | None = None) -> np.ndarray:
+    """Joint positions (..., T, J, 3) from features; ``origin`` (..., 3) is the anchor's ground point (x, 0, z)."""
+    features = np.asarray(features, dtype=np.float32)
+    root_pos = features[..., root : root + 1, :]
+    if origin is not None:
+        root_pos = root_pos + np.asarray(origin, np.float32)[..., None, None, :]
+    out = features + root_pos
+    out[..., root : root + 1, :] = root_pos
+    return out
+
+
+@dataclass
+class Normalizer:
+    """Per-channel affine normalisation ``(x - mean) / scale`` of (J, 3) features, fitted on training windows."""
+
+    mean: np.ndarray  # (J, 3)
+    scale: np.ndarray  # (J, 3)
+
+    def normalize(self, feats: np.ndarray) -> np.ndarray:
+        return ((feats - self.mean) / self.scale).astype(np.float32)
+
+    def denormalize(self, x: np.ndarray) -> np.ndarray:
+        return (x * self.scale + self.mean).astype(np.float32)
+
+    @classmethod
+    def fit(cls, windows: np.ndarray, root: int, margin: float = 1.25) -> "Normalizer":
+        """Fit on (N, T, J, 3) position windows anchored at their first frame.
+
+        The scale is the largest deviation from the mean seen in training times ``margin``, so training data maps
+        inside (-1/margin, 1/margin) and test data has headroom before the tanh saturates.
+        """
+        feats = to_features(windows, root, 0).reshape(-1, windows.shape[-2], 3)
+        mean = feats.mean(axis=0)
+        scale = np.abs(feats - mean).max(axis=0) * margin
+        # Joints that never move relative to the root (zero-offset duplicates) get a floor of 5 cm, so a small
+        # error there (the base at a frame whose root is missing) stays a small number.
+        scale = np.maximum(scale, 0.05)
+        return cls(mean.astype(np.float32), scale.astype(np.float32))
+
+    def to_dict(self) -> dict:
+        return {"mean": self.mean.round(6).tolist(), "scale": self.scale.round(6).tolist()}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Normalizer":
+        return cls(np.asarray(d["mean"], np.float32), np.asarray(d["scale"], np.float32))
+
+# --------------------------------------------------------------------------------------------- heading geometry
+def rotate_about_y(positions: np.ndarray, angle: float, root: int) -> np.ndarray:
+    """Rotate (T, J, 3) positions about the vertical axis through the first frame's root. (`rotate_windows` is
+    the batched form; this one's matrix product is kept because training draws its windows with it, and Adam's
+    first steps turn even float rounding into different weights.)"""
+    c, s = np.cos(angle), np.sin(angle)
+    rot = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]], np.float32)
+    pivot = positions[0, root].copy()
+    pivot[1] = 0.0
+    return ((positions - pivot) @ rot.T + pivot).astype(np.float32)
+
+
+def facing_pairs(skeleton: Skeleton, root: int) -> list[tuple[int, int]]:
+    """(left, right) joints across the body (the hips, then the shoulders) whose horizontal difference gives the
+    heading: in each leg and arm the joint nearest the root in the hierarchy that sits at least 2 cm to the side
+    of it in the rest pose (zero-offset duplicates are skipped)."""
+    rest = skeleton.rest_positions()
+    order = {j: i for i, j in enumerate(skeleton.topological_order())}
+
+    def top(part: str) -> int | None:
+        away = [j for j in skeleton.part(part) if np.linalg.norm((rest[j] - rest[root])[[0, 2]]) > 0.02]
+        return min(away, key=order.__getitem__) if away else None
+
+    pairs = [(top(f"left_{limb}"), top(f"right_{limb}")) for limb in ("leg", "arm")]
+    return [(a, b) for a, b in pairs if a is not None and b is not None]
+
+
+
+def across_vectors(positions: np.ndarray, mask: np.ndarray, pairs: Sequence[tuple[int, int]]
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """(B, T, 3) sum over ``pairs`` given at each frame of left minus right, and the (B, T) frames where its
+    horizontal part is long enough to give a heading. Missing entries are never read (they may be NaN)."""
+    across = np.zeros(positions.shape[:2] + (3,), np.float32)
+    for left, right in pairs:
+        both = (mask[..., left] & mask[..., right])[..., None]
+        across += np.where(both, positions[..., left, :] - positions[..., right, :], 0.0)
+    return across, np.hypot(across[..., 0], across[..., 2]) > 1e-6
+
+
+
+def heading_angles(positions: np.ndarray, mask: np.ndarray, root: int, pairs: Sequence[tuple[int, int]]) -> np.ndarray:
+    """(B,) yaw of each window: the angle of the horizontal left-minus-right vector of ``pairs`` at the first
+    frame where the root and at least one pair are given (0 where there is none). Rotating by it with
+    :func:`rotate_about_y` turns that vector to +x."""
+    across, known = across_vectors(positions, mask, pairs)
+    usable = known & mask[..., root]
+    first = across[np.arange(len(across)), usable.argmax(axis=1)]
+    return np.where(usable.any(axis=1), np.arctan2(first[:, 2], first[:, 0]), 0.0).astype(np.float32)
+
+
+
+def rotate_windows(positions: np.ndarray, angles: np.ndarray, pivots: np.ndarray) -> np.ndarray:
+    """Rotate (B, T, J, 3) positions about the vertical axes through (B, 3) ground pivots by (B,) angles (the
+    convention of :func:`rotate_about_y`)."""
+    c = np.cos(angles).astype(np.float32)[:, None, None]
+    s = np.sin(angles).astype(np.float32)[:, None, None]
+    p = pivots[:, None, None, :].astype(np.float32)
+    d = positions - p
+    x, z = d[..., 0], d[..., 2]
+    return (np.stack([c * x + s * z, d[..., 1], -s * x + c * z], axis=-1) + p).astype(np.float32)
+
+
+# --------------------------------------------------------------------------------------------- base fill
+def last_given_frame(mask: np.ndarray) -> np.ndarray:
+    """(B, T, J) index of the last given frame <= t for each joint, -1 if none."""
+    t = np.arange(mask.shape[1])[None, :, None]
+    return np.maximum.accumulate(np.where(mask, t, -1), axis=1)
+
+
+def next_given_frame(mask: np.ndarray) -> np.ndarray:
+    """(B, T, J) index of the first given frame >= t for each joint, T if none."""
+    T = mask.shape[1]
+    t = np.arange(T)[None, :, None]
+    return np.minimum.accumulate(np.where(mask, t, T)[:, ::-1], axis=1)[:, ::-1]
+
+
+def gather_frames(x: np.ndarray, frames: np.ndarray) -> np.ndarray:
+    """x[b, frames[b, t, j], j] for every (b, t, j): (B, T, J, 3). Out-of-range frames are clipped (callers mask)."""
+    B, T, J = frames.shape
+    idx = np.clip(frames, 0, x.shape[1] - 1)
+    rows = (np.arange(B)[:, None, None] * x.shape[1] + idx) * J + np.arange(J)  # flat indexing: no broadcast copies
+    return np.ascontiguousarray(x).reshape(-1, x.shape[-1])[rows]
+
+
+def interpolate_in_time(x: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """(B, T, J, 3) float64: each joint linearly interpolated in time between its given frames, the nearest given
+    value held before the first and after the last. Entries of a joint given at no frame are meaningless (the
+    caller fills them); given entries are recomputed, not copied. ``mask`` is (B, T, J) bool."""
+    xf = np.asarray(x, np.float64)
+    T = mask.shape[1]
+    t = np.arange(T)[None, :, None]
+    a, b = last_given_frame(mask), next_given_frame(mask)
+    x_a, x_b = gather_frames(xf, a), gather_frames(xf, b)
+    both = (a >= 0) & (b < T)
+    w = np.where(both & (b > a), (t - a) / np.maximum(b - a, 1), 0.0)[..., None]
+    inside = x_a + w * (x_b - x_a)
+    return np.where(both[..., None], inside, np.where((a >= 0)[..., None], x_a, x_b))
+
+# --------------------------------------------------------------------------------------------- the representation
+@dataclass
+class Representation:
+    """Positions <-> the model's (B, K, T) normalised series, for one skeleton and dataset.
+
+    ``encode`` also returns the *base*: the missing entries filled by linear interpolation in time of the given
+    ones (the normalised mean offset for a joint given at no frame), which residual models build on, and the *model
+    mask*: a joint's root-relative feature is only known where the root is given too, so at frames whose root is
+    missing every joint is left to the model (its given position still reaches the model through the base, and
+    comes back unchanged in :meth:`decode`).
+    """
+
+    normalizer: Normalizer
+    root: int  # trajectory joint
+    # (left, right) joints of `facing_pairs`: when given, each window is turned about the vertical so that the
+    # body faces the same way at the first frame where the root and a pair are given (`heading_angles`), and the
+    # model never has to learn every heading. Empty (as in checkpoints written before it existed) keeps windows
+    # in their own heading.
+    facing: tuple[tuple[int, int], ...] = ()
+    # The skeleton's parent of each joint: a joint given at no frame starts from its mean offset to its parent
+    # (`_place_never_given`). Empty (older checkpoints): from its mean offset to the root.
+    parents: tuple[int, ...] = ()
+
+    @classmethod
+    def fit(cls, windows: np.ndarray, skeleton: Skeleton, root: int, canonical_heading: bool = True,
+            attached_limbs: bool = False) -> "Representation":
+        """Fit the normalisation on (N, T, J, 3) training windows (turned to the canonical heading first)."""
+        facing = tuple(facing_pairs(skeleton, root)) if canonical_heading else ()
+        parents = tuple(int(p) for p in skeleton.parents) if attached_limbs else ()
+        rep = cls(Normalizer(np.zeros((skeleton.num_joints, 3), np.float32), np.ones((skeleton.num_joints, 3), np.float32)),
+                  root, facing, parents)
+        full = np.ones(windows.shape[:3], bool)
+        rep.normalizer = Normalizer.fit(rep.canonical(windows, full)[0], root)
+        return rep
+
+    def canonical(self, positions: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(B, T, J, 3) positions turned to the canonical heading, and the (B,) angles; the heading and the pivot
+        (the anchor's ground point) are read from the given entries. :meth:`decode` turns back."""
+        angles = heading_angles(positions, mask, self.root, self.facing) if self.facing else np.zeros(len(positions), np.float32)
+        if not angles.any():
+            return positions, angles
+        pivots = ground_origin(np.where(mask[..., None], positions, 0.0), self.root, self.anchors(mask))
+        return rotate_windows(positions, angles, pivots), angles
+
+    def anchors(self, mask: np.ndarray) -> np.ndarray:
+        """(B,) `anchor_frame` of each (T, J) mask of a (B, T, J) batch."""
+        given = mask[..., self.root]
+        return np.where(given.any(axis=1), given.argmax(axis=1), 0)
+
+    def model_mask(self, mask: np.ndarray) -> np.ndarray:
+        """(B, T, J) position mask -> the mask of known features (joint and root given)."""
+        return mask & mask[..., self.root : self.root + 1]
+
+    def encode(self, positions: np.ndarray, mask: np.ndarray, keep_missing: bool = False
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(B, T, J, 3) positions and (B, T, J) mask -> series and base, both (B, K, T) float32, and the
+        (B, T, J) model mask.
+
+        ``keep_missing`` (training) encodes the missing entries too (the posterior needs them); otherwise they are
+        never read, so they may hold anything, NaN included.
+        """
+        positions = np.asarray(positions, np.float32)
+        mask = np.asarray(mask, bool)
+        B, T, J, _ = positions.shape
+        positions = self.canonical(positions, mask)[0]
+        anchors = self.anchors(mask)
+        has_any = mask.any(axis=(1, 2))
+        filled = np.where(mask[..., None], positions, 0.0).astype(np.float32)
+        if has_any.any():
+            some = mask[has_any]
+            filled[has_any] = np.where(some[..., None], filled[has_any], interpolate_in_time(filled[has_any], some))
+            self._extrapolate_with_the_root(filled, mask)
+        # Clipped to the range the tanh outputs can reach back from: a base far outside it is a bad guess anyway.
+        base = np.clip(self.normalizer.normalize(to_features(filled, self.root, anchors)), -1.5, 1.5)
+        # A joint with no known feature in the window (given at no frame where the root is given too: limb
+        # repair, generation, a missing root) starts from its mean offset (to its parent with `parents`, else to
+        # the root), turned with the body (`_place_never_given`): a pose the decoder's bounded residual can move
+        # from. Its given positions still come back unchanged in `decode`.
+        model_mask = self.model_mask(mask)
+        never = ~model_mask.any(axis=1)  # (B, J)
+        base[np.broadcast_to(never[:, None, :], base.shape[:3])] = 0.0
+        if self.facing or self.parents:
+            self._place_never_given(base, positions, mask, never)
+        source = positions if keep_missing else filled
+        series = self.normalizer.normalize(to_features(source, self.root, anchors))
+        flat = lambda a: np.ascontiguousarray(a.reshape(B, T, J * 3).transpose(0, 2, 1))
+        return flat(series), flat(base), model_mask
+
+    def _extrapolate_with_the_root(self, filled: np.ndarray, mask: np.ndarray) -> None:
+        """In place on (B, T, J, 3) interpolated positions: before a joint's first given frame and after its
+        last, hold its offset to the (interpolated) root rather than its position, so that a joint known only
+        in some frames travels on with the body where the root is known longer (a limb repaired window by
+        window would otherwise stay where it was last seen while the body walks away)."""
+        B, T, J, _ = filled.shape
+        t = np.arange(T)[None, :, None]
+        first = mask.argmax(axis=1)[:, None, :]  # (B, 1, J)
+        last = (T - 1 - mask[:, ::-1].argmax(axis=1))[:, None, :]
+        outside = ((t < first) | (t > last)) & mask.any(axis=1)[:, None, :]
+        outside[..., self.root] = False
+        if not outside.any():
+            return
+        edge = np.where(t < first, first, last)[..., None]  # (B, T, J, 1): the given frame whose offset is held
+        root = filled[:, :, self.root : self.root + 1]  # (B, T, 1, 3)
+        at_edge = np.take_along_axis(filled, edge, axis=1) - np.take_along_axis(root, edge, axis=1)
+        filled[outside] = (root + at_edge)[outside]
+
+    def _place_never_given(self, base: np.ndarray, positions: np.ndarray, mask: np.ndarray, never: np.ndarray) -> None:
+        """In place on the (B, T, J, 3) normalised base: each never-given joint at its mean offset from its parent,
+        turned frame by frame with the heading of the given hips or shoulders (held from the nearest frame that
+        has one), so that a missing limb follows a body that turns during the window. With ``parents`` the offsets
+        chain down from the nearest known ancestor, so a missing arm hangs from the given shoulder of a body that
+        bends; without them (older checkpoints) every offset is taken from the root. ``positions`` are canonical."""
+        mean, scale = self.normalizer.mean, self.normalizer.scale
+        B, T, J, _ = base.shape
+        phi = np.zeros((B, T), np.float32)  # 0 at the canonical heading
+        if self.facing:
+            across, known = across_vectors(positions, mask, self._turn_pairs())
+            rows = never.any(axis=1) & known.any(axis=1)
+            if rows.any():  # each frame takes the heading of the nearest frame that has one (the earlier on ties)
+                seen = known[rows][..., None]
+                before, after = last_given_frame(seen)[..., 0], next_given_frame(seen)[..., 0]
+                t = np.arange(T)[None]
+                nearest = np.where((before >= 0) & ((after >= T) | (t - before <= after - t)), before, after)
+                heading = np.take_along_axis(across[rows], nearest[..., None], axis=1)
+                phi[rows] = np.arctan2(heading[..., 2], heading[..., 0])
+        c, s_ = np.cos(phi)[..., None], np.sin(phi)[..., None]  # (B, T, 1)
+        feats = base * scale + mean  # root-relative offsets (the root's own channel holds the trajectory)
+        parents = self.parents or tuple(-1 if j == self.root else self.root for j in range(J))
+        for j in topological_order(parents):
+            p = parents[j]
+            sel = never[:, j]
+            if j == self.root or p < 0 or not sel.any():
+                continue
+            offset = mean[j] - (mean[p] if p != self.root else 0.0)
+            turned = np.stack([c * offset[0] - s_ * offset[2], np.broadcast_to(offset[1], c.shape),
+                               s_ * offset[0] + c * offset[2]], axis=-1)[:, :, 0]  # (B, T, 3)
+            start = feats[:, :, p] if p != self.root else 0.0
+            feats[sel, :, j] = (start + turned)[sel]
+        placed = np.clip((feats - mean) / scale, -1.5, 1.5)
+        base[:] = np.where(never[:, None, :, None], placed, base)
+
+    def _turn_pairs(self) -> list[tuple[int, int]]:
+        """The facing pairs, and with ``parents`` each pair's halves too: (left, c) and (c, right), c the two
+        joints' nearest common ancestor. The heading that turns a missing limb is then also read where one
+        joint of every pair is missing (a missing left arm and right leg: the left hip and the pelvis)."""
+        pairs = list(self.facing)
+        if not self.parents:
+            return pairs
+        for left, right in self.facing:
+            up = ancestors(self.parents, right)
+            common = next(j for j in ancestors(self.parents, left) if j in up)
+            pairs += [(left, common), (common, right)]
+        return pairs
+
+    def decode(self, series: np.ndarray, positions: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """(B, K, T) series -> (B, T, J, 3) positions, the anchor's ground point taken from the given positions,
+        given entries copied back exactly."""
+        B, K, T = series.shape
+        positions = np.asarray(positions, np.float32)
+        feats = self.normalizer.denormalize(np.asarray(series).transpose(0, 2, 1).reshape(B, T, K // 3, 3))
+        origin = ground_origin(np.where(mask[..., None], positions, 0.0), self.root, self.anchors(mask))
+        out = from_features(feats, self.root, origin)
+        if self.facing:
+            angles = heading_angles(positions, mask, self.root, self.facing)
+            if angles.any():
+                out = rotate_windows(out, -angles, origin)
+        return np.where(mask[..., None], positions, out).astype(np.float32)
+
+    def to_dict(self) -> dict:
+        return {"normalizer": self.normalizer.to_dict(), "trajectory_joint": self.root,
+                "facing": [list(p) for p in self.facing], "parents": list(self.parents)}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Representation":
+        return cls(Normalizer.from_dict(d["normalizer"]), int(d["trajectory_joint"]),
+                   tuple(tuple(int(j) for j in p) for p in d.get("facing", ())),
+                   tuple(int(p) for p in d.get("parents", ())))
+
+
+# --------------------------------------------------------------------------------------------- bone lengths
+def bone_lengths_of(positions: np.ndarray, mask: np.ndarray, parents: Sequence[int],
+                    rest: np.ndarray) -> np.ndarray:
+    """(J,) the length of the bone ending at each joint: its median over the frames where both ends are given,
+    else the ``rest`` length (the skeleton's). ``positions`` (T, J, 3), ``mask`` (T, J); the root's entry is 0."""
+    lengths = np.asarray(rest, np.float64).copy()
+    for j, p in enumerate(parents):
+        if p < 0:
+            lengths[j] = 0.0
+            continue
+        both = mask[:, j] & mask[:, p]
+        if both.any():
+            lengths[j] = float(np.median(np.linalg.norm(positions[both, j] - positions[both, p], axis=-1)))
+    return lengths
+
+
+def hold_bone_lengths(positions: np.ndarray, mask: np.ndarray, parents: Sequence[int],
+                      lengths: np.ndarray) -> np.ndarray:
+    """Synthesised joints moved along their bones so that every bone ending at one has its length.
+
+    In topological order, each missing joint j (``mask`` False) is put at ``parent + length_j * direction``, the
+    direction being the synthesised one from its (already placed) parent; given joints never move, so a bone
+    from a synthesised parent to a given child keeps whatever length it has. ``positions`` (..., T, J, 3),
+    ``mask`` (..., T, J) or (T, J), ``lengths`` (J,); returns float32 positions of the same shape."""
+    out = np.array(positions, np.float32, copy=True)
+    mask = np.broadcast_to(mask, out.shape[:-1])
+    for j in topological_order(parents):
+        p = parents[j]
+        if p < 0:
+            continue
+        free = ~mask[..., j]
+        if not free.any():
+            continue
+        bone = out[..., j, :] - out[..., p, :]
+        norm = np.linalg.norm(bone, axis=-1, keepdims=True)
+        # a zero-length synthesised bone has no direction: keep the joint where it is
+        placed = out[..., p, :] + bone * (lengths[j] / np.maximum(norm, 1e-9))
+        out[..., j, :] = np.where((free & (norm[..., 0] > 1e-9))[..., None], placed, out[..., j, :])
+    return out

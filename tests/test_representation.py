@@ -1,0 +1,230 @@
+"""The model's representation: features, the canonical heading, the base of missing entries, and the map from
+the model's series back to positions that the appearance loss is measured on."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from motionsynth import losses as L
+from motionsynth.datasets import WindowDataset, load_clips
+from motionsynth.masks import parse_mask
+from motionsynth.representation import (Normalizer, Representation, facing_pairs, heading_angles,
+                                         interpolate_in_time, rotate_about_y, rotate_windows, to_features)
+
+
+@pytest.fixture(scope="module")
+def cmu(data_root: Path) -> WindowDataset:
+    return WindowDataset(load_clips("cmu", "test", data_root), 60.0, 64)
+
+
+@pytest.fixture(scope="module")
+def windows(cmu: WindowDataset) -> np.ndarray:
+    return cmu.sample(8, np.random.default_rng(0))[0]
+
+
+@pytest.fixture(scope="module")
+def rep(cmu: WindowDataset, windows: np.ndarray) -> Representation:
+    return Representation.fit(windows, cmu.skeleton, cmu.root)
+
+
+def test_facing_pairs_are_the_hips_and_shoulders(cmu: WindowDataset):
+    names = [(cmu.skeleton.joint_names[a], cmu.skeleton.joint_names[b]) for a, b in facing_pairs(cmu.skeleton, cmu.root)]
+    assert names == [("lhip", "rhip"), ("lshoulder", "rshoulder")]
+
+
+def test_canonical_heading_turns_left_minus_right_to_plus_x(rep: Representation, windows: np.ndarray):
+    full = np.ones(windows.shape[:3], bool)
+    turned, angles = rep.canonical(windows, full)
+    assert np.abs(angles).max() > 0.1  # the sampled windows face every way
+    (l1, r1), (l2, r2) = rep.facing
+    across = turned[:, 0, l1] - turned[:, 0, r1] + turned[:, 0, l2] - turned[:, 0, r2]
+    np.testing.assert_allclose(across[:, 2], 0.0, atol=1e-5)
+    assert (across[:, 0] > 0).all()
+    np.testing.assert_allclose(rep.canonical(turned, full)[1], 0.0, atol=1e-5)  # already canonical
+    pivots = windows[:, 0, rep.root].copy()
+    pivots[:, 1] = 0.0
+    np.testing.assert_allclose(rotate_windows(turned, -angles, pivots), windows, atol=1e-5)
+
+
+def test_heading_of_a_turned_window_is_the_turn(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    full = np.ones(windows.shape[1:3], bool)[None]
+    a0 = heading_angles(windows[:1], full, rep.root, rep.facing)[0]
+    turned = rotate_about_y(windows[0], 0.5, rep.root)[None]
+    a1 = heading_angles(turned, full, rep.root, rep.facing)[0]
+    assert np.angle(np.exp(1j * (a0 - a1))) == pytest.approx(0.5, abs=1e-5)
+
+
+def test_heading_is_read_from_given_entries_only(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    mask = np.stack([parse_mask("predict:10", 64, cmu.skeleton)] * len(windows))
+    scrambled = windows.copy()
+    scrambled[:, 10:] = np.nan  # the future is unknown; the heading must not need it
+    np.testing.assert_allclose(heading_angles(scrambled, mask, rep.root, rep.facing),
+                               heading_angles(windows, np.ones_like(mask), rep.root, rep.facing), atol=1e-6)
+
+
+@pytest.mark.parametrize("spec", ["predict:10", "inbetween:10:30", "joints:left_arm", "random:0.5:seed=0"])
+def test_encode_decode_round_trip(rep: Representation, windows: np.ndarray, cmu: WindowDataset, spec: str):
+    """Decoding the encoded ground truth gives the positions back, and the missing entries may be NaN."""
+    mask = np.stack([parse_mask(spec, 64, cmu.skeleton)] * len(windows))
+    series, base, model_mask = rep.encode(windows, mask, keep_missing=True)
+    assert series.shape == base.shape == (len(windows), 3 * cmu.skeleton.num_joints, 64)
+    given = np.where(mask[..., None], windows, np.nan)
+    np.testing.assert_allclose(rep.decode(series, given, mask), windows, atol=1e-5)
+    assert np.isfinite(rep.encode(given, mask)[1]).all()
+
+
+def test_joints_never_given_start_from_their_mean_offset(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    """(Without the canonical heading; with it the offset also turns with the body, see the next test.)"""
+    mask = np.stack([parse_mask("joints:left_arm", 64, cmu.skeleton)] * len(windows))
+    _, base, _ = Representation(rep.normalizer, rep.root).encode(windows, mask)
+    arm = list(cmu.skeleton.part("left_arm"))
+    channels = [3 * j + c for j in arm for c in range(3)]
+    assert np.all(base[:, channels] == 0.0)
+    others = [k for k in range(base.shape[1]) if k not in channels]
+    assert np.abs(base[:, others]).max() > 0.1
+
+
+def test_series_to_positions_inverts_the_features(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    """The differentiable map of the appearance loss gives the joints' positions relative to the anchor's ground
+    point, in metres, for the canonically turned window."""
+    full = np.ones(windows.shape[:3], bool)
+    series, _, _ = rep.encode(windows, full, keep_missing=True)
+    norm = rep.normalizer
+    pos = L.series_to_positions(torch.from_numpy(series), torch.from_numpy(norm.mean), torch.from_numpy(norm.scale),
+                                rep.root).numpy()
+    turned = rep.canonical(windows, full)[0]
+    origin = turned[:, 0, rep.root].copy()
+    origin[:, 1] = 0.0
+    expected = (turned - origin[:, None, None]).reshape(len(windows), 64, -1).transpose(0, 2, 1)
+    np.testing.assert_allclose(pos, expected, atol=1e-5)
+
+
+def test_old_records_keep_their_heading(rep: Representation):
+    """A representation saved before the canonical heading existed loads without one (no turn)."""
+    d = rep.to_dict()
+    assert Representation.from_dict(d).facing == rep.facing
+    d.pop("facing")
+    assert Representation.from_dict(d).facing == ()
+
+
+def test_features_are_root_relative(windows: np.ndarray, cmu: WindowDataset):
+    f = to_features(windows, cmu.root, 0)
+    np.testing.assert_allclose(f[:, :, 1] + windows[:, :, cmu.root], windows[:, :, 1], atol=1e-6)
+
+
+def test_a_missing_limb_turns_with_the_body(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    """A joint given at no frame starts at its mean offset, turned at each frame by the heading of the given
+    hips (relative to the window's canonical heading), so that it follows a body that turns."""
+    still = np.repeat(windows[0, :1], 64, axis=0)  # one pose held, then turned a quarter circle over the window
+    spin = np.linspace(0.0, np.pi / 2, 64)
+    window = np.stack([rotate_about_y(still[t:t + 1], -spin[t], rep.root)[0] for t in range(64)])[None]
+    mask = parse_mask("joints:left_arm", 64, cmu.skeleton)[None]
+    _, base, _ = rep.encode(window, mask)
+    hand = cmu.skeleton.index("lwrist")
+    offset = rep.normalizer.denormalize(base[0].T.reshape(64, -1, 3))[:, hand]  # (T, 3) metres from the root
+    mean = rep.normalizer.mean[hand]
+    turned = np.arctan2(offset[:, 2], offset[:, 0]) - np.arctan2(mean[2], mean[0])
+    np.testing.assert_allclose(np.hypot(offset[:, 0], offset[:, 2]), np.hypot(mean[0], mean[2]), rtol=1e-4)
+    np.testing.assert_allclose(np.angle(np.exp(1j * (turned - spin))), 0.0, atol=1e-3)
+
+
+def test_a_missing_limb_hangs_from_its_given_parent(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    """With ``attached_limbs`` a never-given joint starts at the given parent's position plus the mean
+    parent-to-joint offset, chained down a missing limb; so when the body leans, the base of a missing arm
+    moves with the given shoulder instead of staying where an upright body would hold it."""
+    sk = cmu.skeleton
+    attached = Representation(rep.normalizer, rep.root, rep.facing, tuple(sk.parents))
+    arm = [j for j in sk.part("left_arm") if sk.parents[j] not in sk.part("left_arm")]
+    lean = windows.copy()
+    upper = [j for j in range(sk.num_joints) if sk.rest_positions()[j, 1] > sk.rest_positions()[rep.root, 1] + 0.1]
+    lean[:, :, upper] += np.array([0.3, -0.2, 0.0], np.float32)  # the upper body moved forward and down
+    mask = np.stack([parse_mask("joints:left_arm", 64, sk)] * len(lean))
+    decode = lambda r: r.decode(r.encode(lean, mask)[1], lean, mask)
+    top = arm[0]  # the first missing joint of the arm: its parent is given
+    parent = sk.parents[top]
+    for r, follows in ((attached, True), (rep, False)):
+        placed = decode(r)
+        gap = placed[:, :, top] - placed[:, :, parent]
+        upright = np.linalg.norm(gap - (windows[:, :, top] - windows[:, :, parent]), axis=-1).mean()
+        assert (upright < 0.15) == follows, upright  # from the moved shoulder: about the arm's usual offset
+    # Chained: every missing joint of the arm sits at its parent plus the mean offset between the two.
+    placed = decode(attached)
+    for j in sk.part("left_arm"):
+        p = sk.parents[j]
+        if p in sk.part("left_arm"):
+            length = np.linalg.norm(placed[:, :, j] - placed[:, :, p], axis=-1)
+            mean_length = np.linalg.norm(rep.normalizer.mean[j] - rep.normalizer.mean[p])
+            # (shorter at the few frames where the base reaches the clip at +-1.5 normalised units)
+            assert np.mean(np.abs(length - mean_length) <= 1e-3 * mean_length + 1e-5) > 0.95
+
+
+def test_attached_limbs_change_only_never_given_joints(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    attached = Representation(rep.normalizer, rep.root, rep.facing, tuple(cmu.skeleton.parents))
+    for spec in ("predict:10", "inbetween:10:30", "random:0.5:seed=0", "full"):
+        mask = np.stack([parse_mask(spec, 64, cmu.skeleton)] * len(windows))
+        np.testing.assert_array_equal(attached.encode(windows, mask)[1], rep.encode(windows, mask)[1])
+    mask = np.stack([parse_mask("joints:left_arm", 64, cmu.skeleton)] * len(windows))
+    arm = [3 * j + c for j in cmu.skeleton.part("left_arm") for c in range(3)]
+    others = [k for k in range(3 * cmu.skeleton.num_joints) if k not in arm]
+    ours, theirs = attached.encode(windows, mask)[1], rep.encode(windows, mask)[1]
+    np.testing.assert_array_equal(ours[:, others], theirs[:, others])
+    assert np.abs(ours[:, arm] - theirs[:, arm]).max() > 0.05  # the never-given arm: from the shoulder now
+    d = attached.to_dict()
+    assert Representation.from_dict(d).parents == tuple(cmu.skeleton.parents)
+    d.pop("parents")
+    assert Representation.from_dict(d).parents == ()  # records written before it: offsets from the root
+
+
+def test_a_joint_missing_after_its_last_given_frame_travels_with_the_root(rep: Representation, cmu: WindowDataset):
+    """Outside its given frames a joint keeps its offset to the root, which may be known there, instead of its
+    position: a hand last seen at frame 20 of a body that walks on 4 mm a frame stays at the body's side."""
+    J = cmu.skeleton.num_joints
+    pose = cmu.sample(1, np.random.default_rng(3), rotate=False)[0][0, 0]  # one (J, 3) pose
+    walk = np.stack([pose + np.array([0.004 * t, 0.0, 0.0], np.float32) for t in range(64)])[None]
+    hand = cmu.skeleton.index("lwrist")
+    mask = np.ones((1, 64, J), bool)
+    mask[0, 21:, hand] = False  # given up to frame 20
+    mask[0, :5, hand] = False  # and from frame 5
+    # No heading turn, and a wide normalisation, so that no feature reaches the base's clip at +-1.5.
+    plain = Representation(Normalizer(rep.normalizer.mean, rep.normalizer.scale * 10), rep.root)
+    _, base, _ = plain.encode(walk, mask)
+    placed = plain.decode(base, walk, mask)[0]
+    np.testing.assert_allclose(placed[:, hand], walk[0, :, hand], atol=1e-5)  # the walk's own hand
+    # Linear interpolation of the position alone would have held it at frame 20's (and frame 5's) place.
+    held = walk[0, 20, hand]
+    assert np.linalg.norm(placed[63, hand] - held) > 0.15
+
+
+def test_the_limb_turn_also_reads_half_pairs(rep: Representation, windows: np.ndarray, cmu: WindowDataset):
+    """With parents, a missing left arm and right leg (no whole hip or shoulder pair) still turn with the body:
+    the heading comes from the left hip and the pelvis, the thorax and the right shoulder."""
+    sk = cmu.skeleton
+    attached = Representation(rep.normalizer, rep.root, rep.facing, tuple(sk.parents))
+    names = [(sk.joint_names[a], sk.joint_names[b]) for a, b in attached._turn_pairs()]
+    assert names == [("lhip", "rhip"), ("lshoulder", "rshoulder"), ("lhip", "hips"), ("hips", "rhip"),
+                     ("lshoulder", "thorax"), ("thorax", "rshoulder")]
+    still = np.repeat(windows[0, :1], 64, axis=0)
+    window = rotate_about_y(still, -np.pi / 2, rep.root)[None]  # the whole window turned a quarter
+    mask = parse_mask("joints:left_arm,right_leg", 64, sk)[None]
+    placed = [r.decode(r.encode(window, mask)[1], window, mask)[0] for r in (attached, rep)]
+    shoulder, thorax = sk.index("lshoulder"), sk.index("thorax")  # the shoulder sits to the side of the thorax
+    truth = window[0, :, shoulder] - window[0, :, thorax]
+    errors = [np.linalg.norm((p[:, shoulder] - p[:, thorax]) - truth, axis=-1).mean() for p in placed]
+    assert errors[0] < 0.5 * errors[1] and errors[1] > 0.12, errors  # not turned: on the canonical side
+
+
+def test_interpolate_in_time_is_linear_between_given_frames_and_holds_the_ends():
+    x = np.zeros((1, 6, 2, 3))
+    x[0, 1, 0] = [1.0, 2.0, 3.0]
+    x[0, 4, 0] = [4.0, 8.0, 0.0]
+    x[0, :, 1] = np.arange(6)[:, None]
+    mask = np.zeros((1, 6, 2), bool)
+    mask[0, [1, 4], 0] = True
+    mask[0, 2, 1] = True
+    out = interpolate_in_time(x, mask)
+    # joint 0: held before frame 1 and after frame 4; a third and two thirds of the way at frames 2 and 3
+    np.testing.assert_allclose(out[0, :, 0], [[1, 2, 3], [1, 2, 3], [2, 4, 2], [3, 6, 1], [4, 8, 0], [4, 8, 0]])
+    np.testing.assert_allclose(out[0, :, 1], np.full((6, 3), 2.0))  # one given frame: held everywhere
+    assert out.dtype == np.float64
