@@ -228,3 +228,66 @@ def test_interpolate_in_time_is_linear_between_given_frames_and_holds_the_ends()
     np.testing.assert_allclose(out[0, :, 0], [[1, 2, 3], [1, 2, 3], [2, 4, 2], [3, 6, 1], [4, 8, 0], [4, 8, 0]])
     np.testing.assert_allclose(out[0, :, 1], np.full((6, 3), 2.0))  # one given frame: held everywhere
     assert out.dtype == np.float64
+
+
+def test_hold_bone_lengths_moves_only_synthesised_joints_to_their_lengths():
+    from motionsynth.representation import bone_lengths_of, hold_bone_lengths
+
+    parents = [-1, 0, 1, 2]  # a chain: root, a, b, tip; bones of 1 m
+    rest = np.array([0.0, 1.0, 1.0, 1.0])
+    rng = np.random.default_rng(0)
+    x = np.array([[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0], [1.0, 2.0, 0.0]])[None].repeat(5, 0)  # bent
+    noisy = x + rng.normal(0, 0.2, x.shape)
+    mask = np.zeros((5, 4), bool)
+    mask[:, 0] = True
+    mask[:, 3] = True  # root and tip given, the middle synthesised
+    noisy[mask] = x[mask]
+    lengths = bone_lengths_of(x, mask, parents, rest)
+    np.testing.assert_allclose(lengths, [0.0, 1.0, 1.0, 1.0])  # no bone has both ends given: the rest lengths
+    out = hold_bone_lengths(noisy, mask, parents, lengths)
+    np.testing.assert_array_equal(out[mask], noisy[mask].astype(np.float32))
+    bones = np.linalg.norm(out[:, 1:] - out[:, [0, 1, 2]], axis=-1)
+    np.testing.assert_allclose(bones, 1.0, atol=1e-3)
+    # measured lengths win over the rest lengths where both ends are given
+    assert bone_lengths_of(x * 2, np.ones((5, 4), bool), parents, rest)[1] == pytest.approx(2.0)
+
+
+def test_velocity_continuation_carries_the_last_velocity_on_damped():
+    from motionsynth.representation import velocity_continuation
+
+    x = np.zeros((1, 8, 1, 3))
+    x[0, :, 0, 0] = np.arange(8) * 0.1  # 0.1 m a frame along x
+    mask = np.zeros((1, 8, 1), bool)
+    mask[0, 2:5] = True  # given frames 2, 3, 4
+    d = 0.5
+    out = velocity_continuation(x, mask, d)
+    np.testing.assert_allclose(out[0, 2:5], 0.0)
+    # after frame 4: +v (d + ... + d^n); before frame 2: -v likewise (the first two given frames' velocity)
+    for n, t in enumerate((5, 6, 7), start=1):
+        np.testing.assert_allclose(out[0, t, 0], [0.1 * sum(d ** k for k in range(1, n + 1)), 0, 0], atol=1e-6)
+    np.testing.assert_allclose(out[0, 1, 0], [-0.1 * d, 0, 0], atol=1e-6)
+    np.testing.assert_allclose(out[0, 0, 0], [-0.1 * (d + d * d), 0, 0], atol=1e-6)
+    lone = np.zeros((1, 8, 1), bool)
+    lone[0, 3] = True  # one given frame: no velocity, nothing moves
+    np.testing.assert_allclose(velocity_continuation(x, lone, d), 0.0)
+    np.testing.assert_allclose(velocity_continuation(x, mask, 0.0), 0.0)
+
+
+def test_a_damped_base_predicts_better_than_a_held_pose(rep: Representation, cmu: WindowDataset):
+    """On real CMU windows with 10 frames given, the base that continues the last velocity is nearer the truth over
+    the next 25 frames than the held last pose (the zero-velocity base), and it leaves given entries alone."""
+    from dataclasses import replace as dc_replace
+
+    windows = cmu.sample(16, np.random.default_rng(3))[0]
+    mask = np.stack([parse_mask("predict:10", 64, cmu.skeleton)] * len(windows))
+    errors = []
+    for damping in (0.0, 0.9):
+        r = dc_replace(rep, velocity_damping=damping)
+        _, base, _ = r.encode(windows, mask)
+        decoded = r.decode(base, windows, mask)
+        errors.append(np.linalg.norm(decoded - windows, axis=-1)[:, 10:35].mean())
+        np.testing.assert_array_equal(decoded[mask], windows[mask])
+    assert errors[1] < errors[0]
+    assert Representation.from_dict(dc_replace(rep, velocity_damping=0.9).to_dict()).velocity_damping == 0.9
+    assert Representation.from_dict({k: v for k, v in rep.to_dict().items() if k != "velocity_damping"}
+                                    ).velocity_damping == 0.0

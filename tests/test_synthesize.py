@@ -348,3 +348,26 @@ def test_bad_requests_are_refused(synth, clip):
         bad = clip.positions.copy()
         bad[3, 5] = np.nan
         synth.complete(bad, "full")
+
+
+def test_samples_keep_the_bone_lengths_of_the_request(synth, data_root):
+    """Half the entries of a real CMU clip missing at random: with ``keep_bones`` (the default) every bone's
+    length stays within 20 mm of the clip's (median under 1 mm) and given entries are untouched; without it the
+    decoder's joints stretch bones by far more (the defect the projection exists for)."""
+    from motionsynth import formats
+
+    clip = formats.load(data_root / "cmu_mocap" / "test" / "walking" / "walking_1.txt").resample(synth.fps)
+    x = clip.positions[:64]
+    mask = parse_mask("random:0.5:seed=1", 64, synth.skeleton)
+    real = synth.skeleton.bone_lengths(x)
+    held = np.stack([m.positions for m in synth.complete(x, mask, samples=3, seed=0)])
+    try:
+        synth.keep_bones = False
+        raw = np.stack([m.positions for m in synth.complete(x, mask, samples=3, seed=0)])
+    finally:
+        synth.keep_bones = True
+    np.testing.assert_array_equal(held[:, mask], np.broadcast_to(x[mask], held[:, mask].shape))
+    dev_held = np.abs(synth.skeleton.bone_lengths(held) - real)[..., 1:]
+    dev_raw = np.abs(synth.skeleton.bone_lengths(raw) - real)[..., 1:]
+    assert np.median(dev_held) < 1e-3 and dev_held.max() < 0.05
+    assert dev_raw.max() > 0.1 and dev_raw.max() > 5 * dev_held.max()

@@ -65,6 +65,9 @@ class TrainConfig:
     # Not in the paper: a joint given at no frame starts from its mean offset to its parent, chained down from
     # the nearest given ancestor, rather than from its mean offset to the root (representation.Representation).
     attached_limbs: bool = False
+    # Not in the paper: past a joint's given frames the base moves on at its last velocity, damped by this factor
+    # a frame, instead of holding the last pose (representation.velocity_continuation); 0 holds.
+    velocity_damping: float = 0.0
     seed: int = 0
     log_every: int = 10
     val_every: int = 500
@@ -82,6 +85,8 @@ class TrainConfig:
         self.betas = tuple(self.betas)
         if self.w_speed and not self.appearance_unit_m:
             raise ValueError("w_speed measures joint speeds on positions: it needs appearance_unit_m > 0")
+        if not 0.0 <= self.velocity_damping < 1.0:
+            raise ValueError(f"velocity_damping must be in [0, 1), got {self.velocity_damping}")
 
 
 @dataclass

@@ -20,12 +20,6 @@ from motionsynth.skeleton import Skeleton, ancestors, topological_order
 
 
 # --------------------------------------------------------------------------------------------- features
-def anchor_frame(mask: np.ndarray, root: int) -> int:
-    """The frame whose root position anchors the trajectory: the first frame where the root is given, else 0."""
-    given = np.flatnonzero(mask[:, root])
-    return int(given[0]) if len(given) else 0
-
-
 def to_features(positions: np.ndarray, root: int, anchor: int | np.ndarray) -> np.ndarray:
     """Model features from joint positions.
 
@@ -197,6 +191,27 @@ def interpolate_in_time(x: np.ndarray, mask: np.ndarray) -> np.ndarray:
     inside = x_a + w * (x_b - x_a)
     return np.where(both[..., None], inside, np.where((a >= 0)[..., None], x_a, x_b))
 
+def velocity_continuation(x: np.ndarray, mask: np.ndarray, damping: float) -> np.ndarray:
+    """(B, T, J, 3) displacements that carry each joint on past its given frames at the velocity of its two
+    last (first) given frames, damped by ``damping`` a frame: ``v (d + d^2 + ... + d^n)`` at n frames after its
+    last given frame (before its first); 0 inside the given range and where the two edge frames are not both
+    given. ``mask`` (B, T, J); 0 <= damping < 1 (0: no continuation)."""
+    B, T, J, _ = x.shape
+    t = np.arange(T)[None, :, None]
+    given = mask.any(axis=1)  # (B, J)
+    first = mask.argmax(axis=1)  # (B, J)
+    last = T - 1 - mask[:, ::-1].argmax(axis=1)
+    b, j = np.meshgrid(np.arange(B), np.arange(J), indexing="ij")
+    after_ok = given & (last >= 1) & mask[b, np.maximum(last - 1, 0), j]
+    before_ok = given & (first <= T - 2) & mask[b, np.minimum(first + 1, T - 1), j]
+    v_after = np.where(after_ok[..., None], x[b, last, j] - x[b, np.maximum(last - 1, 0), j], 0.0)  # (B, J, 3)
+    v_before = np.where(before_ok[..., None], x[b, first, j] - x[b, np.minimum(first + 1, T - 1), j], 0.0)
+    n_after = np.maximum(t - last[:, None, :], 0)  # (B, T, J)
+    n_before = np.maximum(first[:, None, :] - t, 0)
+    gain = lambda n: damping * (1.0 - damping ** n) / (1.0 - damping) if damping else np.zeros(n.shape)
+    return (gain(n_after)[..., None] * v_after[:, None] + gain(n_before)[..., None] * v_before[:, None]).astype(np.float32)
+
+
 # --------------------------------------------------------------------------------------------- the representation
 @dataclass
 class Representation:
@@ -219,15 +234,19 @@ class Representation:
     # The skeleton's parent of each joint: a joint given at no frame starts from its mean offset to its parent
     # (`_place_never_given`). Empty (older checkpoints): from its mean offset to the root.
     parents: tuple[int, ...] = ()
+    # Past a joint's given frames the base moves on at its last velocity, damped by this factor a frame
+    # (`velocity_continuation`: the root's own, then each joint's relative to the root); 0 (older checkpoints)
+    # holds the last pose.
+    velocity_damping: float = 0.0
 
     @classmethod
     def fit(cls, windows: np.ndarray, skeleton: Skeleton, root: int, canonical_heading: bool = True,
-            attached_limbs: bool = False) -> "Representation":
+            attached_limbs: bool = False, velocity_damping: float = 0.0) -> "Representation":
         """Fit the normalisation on (N, T, J, 3) training windows (turned to the canonical heading first)."""
         facing = tuple(facing_pairs(skeleton, root)) if canonical_heading else ()
         parents = tuple(int(p) for p in skeleton.parents) if attached_limbs else ()
         rep = cls(Normalizer(np.zeros((skeleton.num_joints, 3), np.float32), np.ones((skeleton.num_joints, 3), np.float32)),
-                  root, facing, parents)
+                  root, facing, parents, float(velocity_damping))
         full = np.ones(windows.shape[:3], bool)
         rep.normalizer = Normalizer.fit(rep.canonical(windows, full)[0], root)
         return rep
@@ -242,7 +261,8 @@ class Representation:
         return rotate_windows(positions, angles, pivots), angles
 
     def anchors(self, mask: np.ndarray) -> np.ndarray:
-        """(B,) `anchor_frame` of each (T, J) mask of a (B, T, J) batch."""
+        """(B,) the frame whose root position anchors each window's trajectory: the first frame where the root is
+        given, else 0."""
         given = mask[..., self.root]
         return np.where(given.any(axis=1), given.argmax(axis=1), 0)
 
@@ -268,7 +288,15 @@ class Representation:
         if has_any.any():
             some = mask[has_any]
             filled[has_any] = np.where(some[..., None], filled[has_any], interpolate_in_time(filled[has_any], some))
+            r = slice(self.root, self.root + 1)
+            if self.velocity_damping:
+                filled[:, :, r] += velocity_continuation(filled[:, :, r], mask[:, :, r], self.velocity_damping)
             self._extrapolate_with_the_root(filled, mask)
+            if self.velocity_damping:
+                moving = np.ones(J, bool)
+                moving[self.root] = False
+                relative = filled - filled[:, :, r]
+                filled[:, :, moving] += velocity_continuation(relative, mask, self.velocity_damping)[:, :, moving]
         # Clipped to the range the tanh outputs can reach back from: a base far outside it is a bad guess anyway.
         base = np.clip(self.normalizer.normalize(to_features(filled, self.root, anchors)), -1.5, 1.5)
         # A joint with no known feature in the window (given at no frame where the root is given too: limb
@@ -367,13 +395,14 @@ class Representation:
 
     def to_dict(self) -> dict:
         return {"normalizer": self.normalizer.to_dict(), "trajectory_joint": self.root,
-                "facing": [list(p) for p in self.facing], "parents": list(self.parents)}
+                "facing": [list(p) for p in self.facing], "parents": list(self.parents),
+                "velocity_damping": self.velocity_damping}
 
     @classmethod
     def from_dict(cls, d: dict) -> "Representation":
         return cls(Normalizer.from_dict(d["normalizer"]), int(d["trajectory_joint"]),
                    tuple(tuple(int(j) for j in p) for p in d.get("facing", ())),
-                   tuple(int(p) for p in d.get("parents", ())))
+                   tuple(int(p) for p in d.get("parents", ())), float(d.get("velocity_damping", 0.0)))
 
 
 # --------------------------------------------------------------------------------------------- bone lengths
@@ -392,26 +421,32 @@ def bone_lengths_of(positions: np.ndarray, mask: np.ndarray, parents: Sequence[i
     return lengths
 
 
-def hold_bone_lengths(positions: np.ndarray, mask: np.ndarray, parents: Sequence[int],
-                      lengths: np.ndarray) -> np.ndarray:
-    """Synthesised joints moved along their bones so that every bone ending at one has its length.
+def hold_bone_lengths(positions: np.ndarray, mask: np.ndarray, parents: Sequence[int], lengths: np.ndarray,
+                      rounds: int = 20, tolerance: float = 1e-4) -> np.ndarray:
+    """Synthesised joints moved as little as it takes to give every bone its length; given joints never move.
 
-    In topological order, each missing joint j (``mask`` False) is put at ``parent + length_j * direction``, the
-    direction being the synthesised one from its (already placed) parent; given joints never move, so a bone
-    from a synthesised parent to a given child keeps whatever length it has. ``positions`` (..., T, J, 3),
-    ``mask`` (..., T, J) or (T, J), ``lengths`` (J,); returns float32 positions of the same shape."""
+    Position-based projection: each round visits every bone (parents first) and moves its synthesised end(s)
+    along the bone until it has its length, splitting the move when both ends are synthesised (so a bone from a
+    synthesised parent to a given child is fixed by moving the parent). On a tree this converges in a few rounds
+    wherever the given joints leave room; it stops once no bone is off by more than ``tolerance`` metres.
+    ``positions`` (..., T, J, 3), ``mask`` (..., T, J) or (T, J) True =
+    given, ``lengths`` (J,); returns float32 positions of the same shape."""
     out = np.array(positions, np.float32, copy=True)
-    mask = np.broadcast_to(mask, out.shape[:-1])
-    for j in topological_order(parents):
-        p = parents[j]
-        if p < 0:
-            continue
-        free = ~mask[..., j]
-        if not free.any():
-            continue
-        bone = out[..., j, :] - out[..., p, :]
-        norm = np.linalg.norm(bone, axis=-1, keepdims=True)
-        # a zero-length synthesised bone has no direction: keep the joint where it is
-        placed = out[..., p, :] + bone * (lengths[j] / np.maximum(norm, 1e-9))
-        out[..., j, :] = np.where((free & (norm[..., 0] > 1e-9))[..., None], placed, out[..., j, :])
+    free = ~np.broadcast_to(mask, out.shape[:-1])
+    bones = [(j, parents[j]) for j in topological_order(parents) if parents[j] >= 0]
+    bones = [(j, p, free[..., j], free[..., p]) for j, p in bones if (free[..., j] | free[..., p]).any()]
+    for _ in range(rounds):
+        worst = 0.0
+        for j, p, move_j, move_p in bones:
+            bone = out[..., j, :] - out[..., p, :]
+            norm = np.linalg.norm(bone, axis=-1, keepdims=True)
+            worst = max(worst, float(np.abs(norm - lengths[j]).max()))
+            # a zero-length synthesised bone has no direction to stretch along: it is left as it is
+            stretch = np.where(norm > 1e-9, 1.0 - lengths[j] / np.maximum(norm, 1e-9), 0.0) * bone
+            share = move_j.astype(np.float32) + move_p
+            share = np.where(share > 0, 1.0 / np.maximum(share, 1.0), 0.0)[..., None]
+            out[..., j, :] -= stretch * share * move_j[..., None]
+            out[..., p, :] += stretch * share * move_p[..., None]
+        if worst < tolerance:  # every bone was within tolerance before this round's moves
+            break
     return out

@@ -25,11 +25,11 @@ import torch
 
 from motionsynth import checkpoint as ckpt
 from motionsynth.config import Config
-from motionsynth.representation import Representation
 from motionsynth.errors import CheckpointError, SynthesisError
 from motionsynth.masks import MaskSpec, parse_mask, validate_mask
 from motionsynth.model import CVAE, LatentBank
 from motionsynth.motion import Motion
+from motionsynth.representation import Representation, bone_lengths_of, hold_bone_lengths
 from motionsynth.skeleton import Skeleton
 
 #: The checkpoints shipped inside the package (trained by `motionsynth train`, copied by
@@ -64,6 +64,9 @@ class Synthesizer:
     # window of a generation) draws z from them, not from the conditional prior. None (older checkpoints) = the
     # prior.
     latents: LatentBank | None = None
+    # Synthesised joints moved along their bones to the bones' lengths (measured on the request's given frames,
+    # else the skeleton's): the decoder predicts joints independently and lets bones stretch.
+    keep_bones: bool = True
 
     # ------------------------------------------------------------------ facts
     @property
@@ -260,7 +263,8 @@ class Synthesizer:
                 out[rows] = self._sample(*[a[rows] if torch.is_tensor(a) else a for a in args], prior)
         full = self.representation.decode(out, rep(pos), rep(msk)).reshape(B, K, W, J, 3)
         decoded = np.stack([full[b, :, lead[b]:lead[b] + T] for b in range(B)])
-        return np.where(mask[:, None, ..., None], positions[:, None], decoded).astype(np.float32)
+        decoded = np.where(mask[:, None, ..., None], positions[:, None], decoded).astype(np.float32)
+        return np.stack([self._keep_bones(d, p, m) for d, p, m in zip(decoded, positions, mask)])
 
     # ------------------------------------------------------------------ internals
     def _positions(self, motion: Motion | np.ndarray) -> tuple[np.ndarray, dict[str, str]]:
@@ -395,7 +399,16 @@ class Synthesizer:
             if progress is not None:
                 progress(i + 1, len(starts))
         out = out[:, lead:lead + T]
-        return np.where(mask[None, ..., None], positions[None], out).astype(np.float32)
+        return self._keep_bones(np.where(mask[None, ..., None], positions[None], out).astype(np.float32),
+                                positions, mask)
+
+    def _keep_bones(self, samples: np.ndarray, positions: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """(K, T, J, 3) samples of one (T, J, 3) request, bones held (see ``keep_bones``); given entries kept."""
+        if not self.keep_bones:
+            return samples
+        parents = self.skeleton.parents
+        lengths = bone_lengths_of(positions, mask, parents, self.skeleton.rest_bone_lengths)
+        return hold_bone_lengths(samples, mask, parents, lengths)
 
     def _bank_prior(self, known: np.ndarray, K: int, action: int, style: int,
                     generator: torch.Generator) -> tuple[torch.Tensor, torch.Tensor] | None:

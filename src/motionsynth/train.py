@@ -31,8 +31,9 @@ from motionsynth.masks import MaskSampler
 from motionsynth.model import CVAE, ActionClassifier, Discriminator, LatentBank
 from motionsynth.representation import Representation
 
-# Validation tasks: (name, mask spec, frames scored (None = every missing entry), baseline).
-# Frame counts are for the model's window; "predict" scores the 25 frames after 10 given ones.
+# Validation tasks: (name, mask spec, frames scored (None = every missing entry), simple baseline). Every task
+# is also scored for `baselines.mean_offset`, the residual decoder's own base, so that a model that returns its
+# base shows it. Frame counts are for the model's window; "predict" scores the 25 frames after 10 given ones.
 VALIDATION_TASKS = (
     ("predict 10->25", "predict:10", slice(10, 35), "zero_velocity"),
     ("inbetween gap 30", "inbetween:10:30", None, "linear_interpolation"),
@@ -65,7 +66,7 @@ def prepare_data(cfg: Config, data_root: str | Path | None = None, verbose: bool
     test = WindowDataset(test_clips, cfg.fps, cfg.model.window, labels, root=train.root)
     windows, _ = train.sample(4096, np.random.default_rng(12345), rotate=cfg.train.rotate)
     representation = Representation.fit(windows, train.skeleton, train.root, cfg.train.canonical_heading,
-                                        cfg.train.attached_limbs)
+                                        cfg.train.attached_limbs, cfg.train.velocity_damping)
     if verbose:
         print(f"data {cfg.data}: {len(train)} train clips ({train.num_windows} windows), {len(test)} test clips "
               f"({test.num_windows} windows) at {cfg.fps:g} fps, window {cfg.model.window}; labels "
@@ -320,7 +321,8 @@ def validate(model: CVAE, representation: Representation, test: WindowDataset, w
             for temperature, out in pred.items():
                 y = model.sample(series, model_mask, base=base, temperature=temperature, noise=eps)
                 out.append(representation.decode(y.cpu().numpy(), w, mk))
-        base = getattr(baselines, baseline)(windows, mask)
+        simple = {baseline: getattr(baselines, baseline)(windows, mask),
+                  "mean_offset": baselines.mean_offset(windows, mask, representation)}
         score = ~mask
         if frames is not None:
             keep = np.zeros_like(score)
@@ -328,16 +330,16 @@ def validate(model: CVAE, representation: Representation, test: WindowDataset, w
             score = score & keep
         err = lambda p: float(np.linalg.norm(p - windows, axis=-1)[score].mean() * 1000.0)
         results[name] = {"model_mm": err(np.concatenate(pred[1.0])), "prior_mean_mm": err(np.concatenate(pred[0.0])),
-                         f"{baseline}_mm": err(base), "windows": len(windows)}
+                         **{f"{k}_mm": err(v) for k, v in simple.items()}, "windows": len(windows)}
     model.train(was_training)
     return results
 
 
 def baseline_of(result: dict[str, float]) -> tuple[str, float] | None:
-    """(name, mm) of the baseline in one task's validation result, e.g. ("zero_velocity", 202.1); None when it
-    has none. Every other ``*_mm`` entry is the model's (``model_mm``, ``prior_mean_mm``)."""
-    return next(((k[:-3], v) for k, v in result.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")),
-                None)
+    """(name, mm) of the best (lowest) baseline in one task's validation result, e.g. ("zero_velocity", 202.1);
+    None when it has none. Every other ``*_mm`` entry is the model's (``model_mm``, ``prior_mean_mm``)."""
+    found = [(k[:-3], v) for k, v in result.items() if k.endswith("_mm") and k not in ("model_mm", "prior_mean_mm")]
+    return min(found, key=lambda kv: kv[1]) if found else None
 
 
 # ------------------------------------------------------------------------------------------------ latent bank

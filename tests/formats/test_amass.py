@@ -286,3 +286,31 @@ def test_skeleton_names_every_body_part(tmp_path):
     assert sorted(base) == list(range(22))
     assert sorted(sk.part("upper_body") + sk.part("lower_body")) == list(range(22))
     assert {sk.joint_names[j] for j in sk.part("left_leg")} == {"left_hip", "left_knee", "left_ankle", "left_foot"}
+
+
+@pytest.mark.slow
+def test_body_model_reaches_the_reader_from_motionsynth_train(tmp_path, capsys):
+    from motionsynth.cli.train import _data_spec
+    from motionsynth.datasets import dataset_name
+
+    model = write_body_model(tmp_path / "smplh" / "model.npz")
+    root = tmp_path / "amass"
+    rng = np.random.default_rng(0)
+    for ds, subject in (("ACCAD", "s1"), ("KIT", "s2"), ("BMLrub", "rub001")):
+        poses, trans = _walking_clip(frames=300, rate=100.0)
+        poses[:, 3:66] += 0.2 * np.sin(np.arange(300)[:, None] / 20.0 + rng.uniform(0, 6, 63))
+        write_clip(root / ds / subject / "walk_poses.npz", poses, trans, rate=100.0)
+    spec = _data_spec(f"amass:{root}", str(model))
+    assert spec == f"amass:{root}?body_model={model.resolve()}" and dataset_name(spec) == "amass"
+    assert len(load_clips(spec, "train")) == 2  # the spec alone carries the body model, as the run records it
+    with pytest.raises(Exception, match="--body-model applies to --data amass"):
+        _data_spec("h36m", str(model))
+    out = tmp_path / "run"
+    code = main(["train", "--data", f"amass:{root}", "--body-model", str(model), "--steps", "1", "--device", "cpu",
+                 "--set", "model.widths=16,32", "--set", "model.latent_channels=8", "--set", "model.disc_width=8",
+                 "--set", "train.batch_size=2", "--set", "train.val_windows=2", "--out", str(out)])
+    assert code == 0, capsys.readouterr().err
+    config = json.loads((out / "config.json").read_text())
+    assert config["data"] == spec and config["fps"] == 25.0 and config["model"]["num_joints"] == 22
+    assert main(["train", "--data", f"amass:{root}", "--steps", "1", "--out", str(tmp_path / "run2")]) == 2
+    assert "--body-model PATH" in capsys.readouterr().err

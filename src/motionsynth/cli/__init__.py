@@ -51,3 +51,7 @@ def main(argv: list[str] | None = None) -> int:
     except (CLIError, *USER_ERRORS) as e:
         print(f"motionsynth {args.command}: error: {e}", file=sys.stderr)
         return 2
+    except OSError as e:  # a path the system refuses (too long, no permission, read-only disk): the user's, one line
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"motionsynth {args.command}: error: {where}{e.strerror or e}", file=sys.stderr)
+        return 2

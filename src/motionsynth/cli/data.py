@@ -88,8 +88,11 @@ def _resolve(path_arg: str, data_root: str | None) -> Path:
     if not path_arg.strip():
         raise CLIError("the path is empty: give a motion file or a folder")
     path = Path(path_arg).expanduser()
-    if path.exists():
-        return path
+    try:
+        if path.exists():
+            return path
+    except OSError as e:  # e.g. a name longer than the system allows
+        raise CLIError(f"{path_arg[:80]}{'...' if len(path_arg) > 80 else ''}: {e.strerror or e}") from None
     if not path.is_absolute() and len(path.parts) == 1:
         from motionsynth.paths import DataRootError, dataset_dir
 

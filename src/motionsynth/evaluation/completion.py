@@ -71,8 +71,9 @@ def completion(checkpoint=None, data_root=None, max_windows: int | None = None, 
 
     Masks: each body part missing over the middle half of a window, and random masks with 30 / 50 / 70 % of the
     entries missing. Test windows: one model window every half window of each test clip. Methods: linear
-    interpolation in time, nearest neighbour over training windows (4 headings, shifted on the ground), the model
-    (first sample, mean of ``samples``). With ``checkpoint`` only its dataset is run; without, the shipped CMU
+    interpolation in time, nearest neighbour over training windows (4 headings, shifted on the ground), the mean
+    offset (`baselines.mean_offset`: interpolation, never-given joints hung from their parents: the model's base),
+    the model (first sample, mean of ``samples``). With ``checkpoint`` only its dataset is run; without, the shipped CMU
     model and the shipped Bandai-Namco model (when present). ``max_windows`` caps windows per dataset.
     """
     t0 = time.time()
@@ -117,18 +118,20 @@ def _dataset(synth, name, data_root, max_windows, samples, seed, ratios, batch, 
     pool_src = np.stack([train[ci].positions[s:s + W] for ci, s in windows_of(train, W, W // 2)])
     pool = _rotated_pool(pool_src, trajectory_joint(train))
     masks = _completion_masks(synth.skeleton, W, len(x), seed, ratios)
-    methods = ["interpolation", "nearest-neighbour", f"model (sample 1, seed {seed})", f"model (mean of {samples})"]
+    methods = ["interpolation", "nearest-neighbour", "mean offset", f"model (sample 1, seed {seed})",
+               f"model (mean of {samples})"]
     res: dict[str, dict[str, float]] = {}
     for mname, mk in progress_bar(masks.items(), f"completion {name}", progress, total=len(masks)):
         preds = {methods[0]: baselines.linear_interpolation(x, mk),
                  methods[1]: np.concatenate([baselines.nearest_neighbour_shifted(x[i:i + 64], mk[i:i + 64], pool)
-                                             for i in range(0, len(x), 64)])}
+                                             for i in range(0, len(x), 64)]),
+                 methods[2]: baselines.mean_offset(x, mk, synth.representation)}
         first, mean_k = [], []
         for i in range(0, len(x), batch):
             out = synth.complete_batch(x[i:i + batch], mk[i:i + batch], samples=samples, seed=seed)
             first.append(out[:, 0])
             mean_k.append(out.mean(axis=1))
-        preds[methods[2]], preds[methods[3]] = np.concatenate(first), np.concatenate(mean_k)
+        preds[methods[3]], preds[methods[4]] = np.concatenate(first), np.concatenate(mean_k)
         res[mname] = {m: 1000 * metrics.missing_mpjpe(p, x, mk) for m, p in preds.items()}
     rows = [[k] + [v[m] for m in methods] for k, v in res.items()]
     rows.append(["MEAN over masks"] + [float(np.mean([v[m] for v in res.values()])) for m in methods])

@@ -108,7 +108,11 @@ def load(path: str | Path, format: str | None = None, **kw: Any) -> Motion:
             ``action=`` for exp-map tables, ``body_model=`` for AMASS, where it is required).
     """
     path = Path(path).expanduser()
-    if not path.exists():
+    try:
+        exists = path.exists()
+    except OSError as e:  # e.g. a name longer than the system allows
+        raise FormatError(f"{path}: {e.strerror or e}") from None
+    if not exists:
         raise FileNotFoundError(f"{path}: no such file")
     if path.is_dir():
         raise IsADirectoryError(f"{path} is a folder: use load_directory (CLI: inspect/export take files and "
