@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import shutil
 import sys
 import tempfile
@@ -120,9 +121,13 @@ def training_command(record: dict) -> str:
     if not lineage:
         return " ".join(args + ["--out", "RUN_DIR"])
     earlier = training_command({"config": lineage["config"], "initialised_from": lineage.get("initialised_from")})
-    earlier = earlier.replace("RUN_DIR", f"RUN_DIR_{lineage['step']}")
+    earlier = re.sub(r"RUN_DIR\b", f"RUN_DIR_{lineage['step']}", earlier)  # only the last run's own folder
     stopped = lineage["config"]["train"]["steps"] != lineage["step"]
-    args += ["--init-from", f"RUN_DIR_{lineage['step']}/{Path(lineage['checkpoint']).name}"]
+    source = Path(lineage["checkpoint"]).resolve()
+    if lineage.get("weights_only") and REPO in source.parents:  # continued from what the repository shipped
+        args += ["--init-from", f"{source.relative_to(REPO)} (the step-{lineage['step']} model as shipped)"]
+    else:
+        args += ["--init-from", f"RUN_DIR_{lineage['step']}/{source.name}"]
     return (earlier + (f" (stopped at step {lineage['step']})" if stopped else "") + ", then "
             + " ".join(args + ["--out", "RUN_DIR"]))
 

@@ -161,6 +161,9 @@ def prune(run_dir: str | Path, keep: int) -> None:
 #: The shortest window a synthesizer can chain: a longer request is cut into windows that overlap by the 16
 #: frames of context (`Synthesizer.context`) plus a margin, so each must reach past them; 8 or 16 never advance.
 MIN_WINDOW = 24
+#: The largest convolution width and joint count a record may ask for (4x the paper's 256 channels: a network of
+#: some 10^8 weights); beyond, a corrupt number would ask torch for terabytes.
+MAX_WIDTH, MAX_JOINTS = 1024, 10_000
 
 
 def _json_kind(x: object) -> str:
@@ -204,10 +207,12 @@ def _record_schema() -> Any:
     from motionsynth.config import ModelConfig, TrainConfig
     from motionsynth.motion import MAX_FPS, MIN_FPS
 
-    # The bounds a network can be built with; every other field only needs its type.
-    bounds = {"window": dict(ge=MIN_WINDOW, le=65536, multiple_of=8), "num_joints": dict(ge=1, le=100_000),
-              "latent_channels": dict(ge=1), "num_actions": dict(ge=0), "num_styles": dict(ge=0),
-              "time_channels": dict(ge=1), "attention_heads": dict(ge=1), "disc_width": dict(ge=1)}
+    # The bounds a network can be built with (and fit in memory: the paper's widths are 128/256, latent 256; a
+    # corrupt 2**63 must not reach torch); every other field only needs its type.
+    bounds = {"window": dict(ge=MIN_WINDOW, le=65536, multiple_of=8), "num_joints": dict(ge=1, le=MAX_JOINTS),
+              "latent_channels": dict(ge=1, le=4096), "num_actions": dict(ge=0, le=10_000),
+              "num_styles": dict(ge=0, le=10_000), "time_channels": dict(ge=1, le=1024),
+              "attention_heads": dict(ge=1, le=MAX_WIDTH), "disc_width": dict(ge=1, le=4096)}
     lenient = ConfigDict(extra="ignore")  # fields of other motionsynth versions are ignored, as Config.from_dict does
 
     def section(name: str, cls: type) -> type[BaseModel]:
@@ -219,7 +224,8 @@ def _record_schema() -> Any:
             if f.name in bounds:
                 kind = Annotated[kind, Field(**bounds[f.name])]
             if f.name == "widths":
-                kind = Annotated[list[Annotated[StrictInt, Field(ge=1)]], Field(min_length=2, max_length=2)]
+                width = Annotated[StrictInt, Field(ge=1, le=MAX_WIDTH)]
+                kind = Annotated[list[width], Field(min_length=2, max_length=2)]
             spec[f.name] = (kind, list(default) if isinstance(default, tuple) else default)
         return create_model(name, __config__=lenient, **spec)
 

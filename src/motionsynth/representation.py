@@ -422,31 +422,31 @@ def bone_lengths_of(positions: np.ndarray, mask: np.ndarray, parents: Sequence[i
 
 
 def hold_bone_lengths(positions: np.ndarray, mask: np.ndarray, parents: Sequence[int], lengths: np.ndarray,
-                      rounds: int = 20, tolerance: float = 1e-4) -> np.ndarray:
+                      rounds: int = 20) -> np.ndarray:
     """Synthesised joints moved as little as it takes to give every bone its length; given joints never move.
 
     Position-based projection: each round visits every bone (parents first) and moves its synthesised end(s)
     along the bone until it has its length, splitting the move when both ends are synthesised (so a bone from a
     synthesised parent to a given child is fixed by moving the parent). On a tree this converges in a few rounds
-    wherever the given joints leave room; it stops once no bone is off by more than ``tolerance`` metres.
-    ``positions`` (..., T, J, 3), ``mask`` (..., T, J) or (T, J) True =
-    given, ``lengths`` (J,); returns float32 positions of the same shape."""
+    wherever the given joints leave room. Always ``rounds`` rounds, so that an item's result does not depend on
+    the others in its batch. ``positions`` (..., T, J, 3), ``mask`` (..., T, J) or (T, J) True =
+    given, ``lengths`` (J,) or, one set per leading item, (B, J) for positions (B, ..., T, J, 3); returns float32
+    positions of the same shape."""
     out = np.array(positions, np.float32, copy=True)
     free = ~np.broadcast_to(mask, out.shape[:-1])
+    lengths = np.asarray(lengths, np.float32)
+    per_item = lengths.shape[:-1] + (1,) * (out.ndim - lengths.ndim)  # (B, J) -> (B, 1, ..., 1) for one bone
     bones = [(j, parents[j]) for j in topological_order(parents) if parents[j] >= 0]
     bones = [(j, p, free[..., j], free[..., p]) for j, p in bones if (free[..., j] | free[..., p]).any()]
     for _ in range(rounds):
-        worst = 0.0
         for j, p, move_j, move_p in bones:
             bone = out[..., j, :] - out[..., p, :]
             norm = np.linalg.norm(bone, axis=-1, keepdims=True)
-            worst = max(worst, float(np.abs(norm - lengths[j]).max()))
+            length = lengths[..., j].reshape(per_item)
             # a zero-length synthesised bone has no direction to stretch along: it is left as it is
-            stretch = np.where(norm > 1e-9, 1.0 - lengths[j] / np.maximum(norm, 1e-9), 0.0) * bone
+            stretch = np.where(norm > 1e-9, 1.0 - length / np.maximum(norm, 1e-9), 0.0) * bone
             share = move_j.astype(np.float32) + move_p
             share = np.where(share > 0, 1.0 / np.maximum(share, 1.0), 0.0)[..., None]
             out[..., j, :] -= stretch * share * move_j[..., None]
             out[..., p, :] += stretch * share * move_p[..., None]
-        if worst < tolerance:  # every bone was within tolerance before this round's moves
-            break
     return out

@@ -130,6 +130,9 @@ class Synthesizer:
         mask = validate_mask(mask, T, self.skeleton.num_joints)
         if not 1 <= int(samples) <= 1000:
             raise SynthesisError(f"samples must be between 1 and 1000, got {samples}")
+        if seed is not None and not (isinstance(seed, (int, np.integer)) and not isinstance(seed, bool)
+                                     and 0 <= seed < 2**63):
+            raise SynthesisError(f"seed {seed!r}: expected a whole number from 0 to 2**63 - 1, or None")
         given = mask[..., None]
         if not np.isfinite(np.where(given, positions, 0.0)).all():
             t = int(np.argwhere(~np.isfinite(np.where(given, positions, 0.0)))[0, 0])
@@ -264,7 +267,7 @@ class Synthesizer:
         full = self.representation.decode(out, rep(pos), rep(msk)).reshape(B, K, W, J, 3)
         decoded = np.stack([full[b, :, lead[b]:lead[b] + T] for b in range(B)])
         decoded = np.where(mask[:, None, ..., None], positions[:, None], decoded).astype(np.float32)
-        return np.stack([self._keep_bones(d, p, m) for d, p, m in zip(decoded, positions, mask)])
+        return self._keep_bones(decoded, positions, mask)
 
     # ------------------------------------------------------------------ internals
     def _positions(self, motion: Motion | np.ndarray) -> tuple[np.ndarray, dict[str, str]]:
@@ -403,12 +406,15 @@ class Synthesizer:
                                 positions, mask)
 
     def _keep_bones(self, samples: np.ndarray, positions: np.ndarray, mask: np.ndarray) -> np.ndarray:
-        """(K, T, J, 3) samples of one (T, J, 3) request, bones held (see ``keep_bones``); given entries kept."""
+        """(K, T, J, 3) samples of one (T, J, 3) request, or (B, K, T, J, 3) of B (B, T, J, 3) requests, with
+        their bones held (see ``keep_bones``); given entries kept."""
         if not self.keep_bones:
             return samples
-        parents = self.skeleton.parents
-        lengths = bone_lengths_of(positions, mask, parents, self.skeleton.rest_bone_lengths)
-        return hold_bone_lengths(samples, mask, parents, lengths)
+        parents, rest = self.skeleton.parents, self.skeleton.rest_bone_lengths
+        if positions.ndim == 3:
+            return hold_bone_lengths(samples, mask, parents, bone_lengths_of(positions, mask, parents, rest))
+        lengths = np.stack([bone_lengths_of(p, m, parents, rest) for p, m in zip(positions, mask)])  # (B, J)
+        return hold_bone_lengths(samples, mask[:, None], parents, lengths)
 
     def _bank_prior(self, known: np.ndarray, K: int, action: int, style: int,
                     generator: torch.Generator) -> tuple[torch.Tensor, torch.Tensor] | None:

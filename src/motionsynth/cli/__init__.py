@@ -49,9 +49,15 @@ def main(argv: list[str] | None = None) -> int:
         print("interrupted", file=sys.stderr)
         return 130
     except (CLIError, *USER_ERRORS) as e:
-        print(f"motionsynth {args.command}: error: {e}", file=sys.stderr)
+        print(f"motionsynth {args.command}: error: {_one_line(str(e))}", file=sys.stderr)
         return 2
     except OSError as e:  # a path the system refuses (too long, no permission, read-only disk): the user's, one line
         where = f"{e.filename}: " if e.filename else ""
-        print(f"motionsynth {args.command}: error: {where}{e.strerror or e}", file=sys.stderr)
+        print(f"motionsynth {args.command}: error: {_one_line(f'{where}{e.strerror or e}')}", file=sys.stderr)
         return 2
+
+
+def _one_line(message: str) -> str:
+    """An error message as one printable line: control characters a user's argument brought in (a path ending in
+    a carriage return) are shown escaped, as Python writes them."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in message)

@@ -37,7 +37,7 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="a shipped model (cmu, bandai) or a checkpoint / run folder (default: cmu)")
     p.add_argument("--style", default=None, metavar="S", help="style label (models trained with styles)")
     p.add_argument("--samples", type=int, default=3, metavar="K", help="number of alternatives")
-    p.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (same seed, same samples)")
+    p.add_argument("--seed", type=seed_number, default=0, metavar="S", help="random seed (same seed, same samples)")
     p.add_argument("--temperature", type=float, default=1.0, metavar="T",
                    help="scale of the prior's noise: 0 gives the most likely motion, 1 the trained spread")
     p.add_argument("--out", default=None, metavar="DIR", help="folder for the samples and pictures")
@@ -48,6 +48,17 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--list-actions", action="store_true",
                    help="print the action and style labels the checkpoint knows, then stop")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
+def seed_number(text: str) -> int:
+    """argparse type of ``--seed``: a whole number from 0 to 2**63 - 1 (what the random generators take)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if not 0 <= value < 2**63:
+        raise argparse.ArgumentTypeError(f"{value} is outside 0 .. 2**63 - 1")
+    return value
 
 
 def register(subparsers) -> None:
@@ -103,7 +114,7 @@ def register(subparsers) -> None:
     d.add_argument("--tasks", default=None, metavar="T,T",
                    help="only these tasks (default all): " + ", ".join(_demo_tasks()))
     d.add_argument("--no-bandai", action="store_true", help="leave out the Bandai-Namco section")
-    d.add_argument("--seed", type=int, default=0, metavar="S", help="random seed")
+    d.add_argument("--seed", type=seed_number, default=0, metavar="S", help="random seed")
     d.add_argument("--quiet", action="store_true", help="no progress output")
     d.set_defaults(handler=run_demo)
 

@@ -295,6 +295,9 @@ class MaskSpec:
         """
         try:
             T, J = check_size(num_frames, num_joints_of(skeleton))
+            if not isinstance(rng, np.random.Generator) and rng is not None and not (
+                    isinstance(rng, (int, np.integer)) and not isinstance(rng, bool) and 0 <= rng < 2**63):
+                raise MaskError(f"seed {rng!r}: expected a whole number from 0 to 2**63 - 1")
             gen = np.random.default_rng(rng)
             mask = np.ones((T, J), dtype=bool)
             for term in self.terms:
