@@ -29,6 +29,9 @@ from motionsynth import evaluation as ev  # noqa: E402
 RESULTS = Path(__file__).resolve().parent / "results"
 #: The evaluation protocols, then the speed benchmark (bench_speed.py), in report order.
 NAMES = (*ev.PROTOCOLS, "speed")
+#: What `make bench` runs: the protocols of the shipped checkpoints (the Human3.6M ones need a checkpoint trained on
+#: a copy of Human3.6M, which cannot ship; `motionsynth evaluate --protocol h36m-... --checkpoint C` runs them).
+DEFAULT = ("cmu-predict", "cmu-stochastic", "bandai-inbetween", "completion", "action-generation", "speed")
 
 #: Per-protocol arguments of the full benchmark: window caps keep the total on 2 CPU cores under ~15 minutes.
 BENCH: dict[str, dict] = {
@@ -243,11 +246,11 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--data-root", default=None)
     ap.add_argument("--out", type=Path, default=RESULTS)
-    ap.add_argument("--only", default=None, help="comma-separated protocols (default: all)")
+    ap.add_argument("--only", default=None, help=f"comma-separated protocols (default: {','.join(DEFAULT)})")
     ap.add_argument("--quick", action="store_true", help="a few windows per protocol (pipeline check)")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args()
-    names = args.only.split(",") if args.only else list(NAMES)
+    names = args.only.split(",") if args.only else list(DEFAULT)
     unknown = [n for n in names if n not in NAMES]
     if unknown:
         ap.error(f"unknown protocols {unknown}; choose from {', '.join(NAMES)}")
