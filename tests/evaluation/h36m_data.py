@@ -68,9 +68,10 @@ def write_h36m_copy(data_root: Path, subjects=H36M_SUBJECTS, actions=("walking",
     return data_root
 
 
-def tiny_checkpoint(folder: Path, name: str, clips, fps: float, window: int = 64) -> str:
+def tiny_checkpoint(folder: Path, name: str, clips, fps: float, window: int = 64, fit_windows: int = 128) -> str:
     """An untrained, small CVAE checkpoint on the clips' skeleton at ``fps`` (residual scales away from 0 and the
-    output layers randomised, so that the output differs from its base and depends on z), with a latent bank."""
+    output layers randomised, so that the output differs from its base and depends on z), with a latent bank of
+    random codes (3 per action, or 3 unlabelled); the normaliser is fitted on ``fit_windows`` random windows."""
     labels = collect_labels(clips)
     skel = clips[0].skeleton
     cfg = preset("cpu")
@@ -79,7 +80,7 @@ def tiny_checkpoint(folder: Path, name: str, clips, fps: float, window: int = 64
                         num_styles=len(labels.get("style", [])))
     cfg.data, cfg.fps = name, fps
     ds = WindowDataset(clips, fps, window, labels)
-    norm = Normalizer.fit(ds.sample(128, np.random.default_rng(0))[0], ds.root)
+    norm = Normalizer.fit(ds.sample(fit_windows, np.random.default_rng(0))[0], ds.root)
     torch.manual_seed(0)
     model = CVAE(cfg.model)
     with torch.no_grad():
