@@ -11,7 +11,7 @@ setup: $(VENV)/.installed
 
 $(VENV)/.installed: pyproject.toml uv.lock
 	@command -v uv >/dev/null 2>&1 || python3 -m pip install --quiet "uv==0.13.14"
-	uv sync --frozen --extra test
+	uv sync --frozen --all-extras  # every optional extra (render, web, train) and the test tools: the tests need them all
 	@touch $@
 
 test: setup

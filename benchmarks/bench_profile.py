@@ -7,7 +7,8 @@ call of the shipped CMU model (a 128-frame ``predict:25`` request, several windo
 Training runs the real ``Trainer`` on the synthetic CMU-skeleton clips of ``bench_train.py`` (no data needed); the
 synthesis call goes through the public ``Synthesizer.complete``. Each table is sorted by self CPU time, and a
 line above it splits the wall time into the network (every ``aten::`` op), the representation's NumPy work
-(encode / decode) and Python between ops (the rest).
+(encode / decode), the bone-length projection and Python between ops (the rest). Run it with ``PYTHONPATH`` set
+to another tree's ``src`` (e.g. a ``git worktree`` of an older commit) to profile that code with the same script.
 """
 
 from __future__ import annotations
@@ -78,14 +79,21 @@ def profile_synthesis(rows: int, samples: int = 50, frames: int = 128) -> str:
                 with record_function("Representation.decode"):
                     return decode(*a, **k)
 
-            rep.encode, rep.decode = rep_encode, rep_decode
+            keep_bones = synth._keep_bones
+
+            def bones(*a, **k):
+                with record_function("bone lengths (keep_bones)"):
+                    return keep_bones(*a, **k)
+
+            rep.encode, rep.decode, synth._keep_bones = rep_encode, rep_decode, bones
             t0 = time.perf_counter()
             run()
             wall = time.perf_counter() - t0
         finally:
-            del rep.encode, rep.decode
+            del rep.encode, rep.decode, synth._keep_bones
     return (f"### one synthesis call: {samples} samples of a {frames}-frame `predict:25` request (shipped `cmu`)\n\n"
-            + _split(prof, wall, ("Representation.encode", "Representation.decode")) + "\n\n```\n"
+            + _split(prof, wall, ("Representation.encode", "Representation.decode", "bone lengths (keep_bones)"))
+            + "\n\n```\n"
             + _table(prof, rows) + "```\n")
 
 

@@ -3,8 +3,8 @@
     .venv/bin/python benchmarks/bench_speed.py                 # shipped CMU model, presets cpu and paper
     .venv/bin/python benchmarks/bench_speed.py --checkpoint runs/cmu/latest --presets cpu --threads 2
 
-Synthesis: milliseconds per 64-frame window for K = 1 and K = 50 samples (`speed`, also run by ``run_all.py
---only speed``). Training: samples per second of each preset from ``bench_train.py`` (the real Trainer on synthetic
+Synthesis: milliseconds per call for K = 1 and K = 50 samples, of one 64-frame window and of a 128-frame request
+(`speed`, also run by ``run_all.py --only speed``). Training: samples per second of each preset from ``bench_train.py`` (the real Trainer on synthetic
 CMU clips), with the FLOPs of one training step counted by ``torch.utils.flop_counter.FlopCounterMode``. Every rate
 is printed beside the float32 matmul GFLOP/s measured in the same run. Writes ``benchmarks/results/speed.json``.
 """
@@ -33,11 +33,11 @@ RESULTS = Path(__file__).resolve().parent / "results" / "speed.json"
 
 
 # ---------------------------------------------------------------------------------------------- measurements
-def matmul_gflops(n: int = 1024, repeats: int = 20) -> float:
-    """The machine's float32 matrix-multiply rate, GFLOP/s: ``2 n^3`` per n x n product over the fastest of
+def matmul_gflops(n: int = 1024, repeats: int = 20, dtype: torch.dtype = torch.float32) -> float:
+    """The machine's matrix-multiply rate in ``dtype``, GFLOP/s: ``2 n^3`` per n x n product over the fastest of
     ``repeats`` products (the practical peak; slower runs are other work on the machine), at torch's current
     thread count."""
-    a, b = torch.randn(n, n), torch.randn(n, n)
+    a, b = torch.randn(n, n, dtype=dtype), torch.randn(n, n, dtype=dtype)
     for _ in range(2):
         a @ b
     best = math.inf
@@ -97,12 +97,17 @@ def train_throughput(preset_name: str, data_root=None, batch: int | None = None,
 SPEED_NOTES = (
     "FLOPs are counted by torch.utils.flop_counter.FlopCounterMode (matrix multiplies and convolutions; "
     "element-wise work is not counted), per synthesis call or per training sample.",
-    "'matmul GFLOP/s' is the fastest of 20 float32 1024x1024 matrix products timed in the same run: the "
-    "practical peak of this machine at this thread count; '% of matmul' says how close each workload comes "
-    "to it (from median times). Timings are wall-clock: other work on the machine slows them.",
-    "Synthesis times are medians of repeated Synthesizer.complete calls (encode, network, decode) with the "
-    "prediction mask predict:10; training times are medians of full training steps (generator, "
-    "discriminators, classifier) on CMU-Mocap windows.",
+    "'matmul GFLOP/s' is the fastest of 20 1024x1024 matrix products timed in the same run, in float32 and in "
+    "bfloat16: the practical peaks of this machine at this thread count; '% of matmul' compares each workload "
+    "(from median times) with the float32 one, the precision it runs in. Timings are wall-clock: other work on "
+    "the machine slows them.",
+    "Synthesis times are medians of repeated Synthesizer.complete calls (encode, network, decode, bone "
+    "lengths): one window with the prediction mask predict:10, and a 128-frame request predict:25 (four "
+    "windows, each conditioned on the one before); training times are medians of full training steps "
+    "(generator, discriminators, classifier).",
+    "The bf16 row runs the same 128-frame request under torch.autocast(bfloat16) and gives its largest "
+    "distance from the float32 samples: synthesis stays in float32, as bf16 is neither within 0.1 mm of it nor "
+    "faster at these sizes.",
 )
 
 
@@ -115,34 +120,54 @@ def speed(checkpoint=None, data_root=None, samples: Sequence[int] = (1, 50), rep
     batch (e.g. to keep the ``paper`` preset affordable on a CPU); the table states the batch used."""
     t0 = time.time()
     synth = load_synthesizer(checkpoint, "cmu")
-    peak = matmul_gflops()
+    peak, peak_bf16 = matmul_gflops(), matmul_gflops(dtype=torch.bfloat16)
     is_cmu = list(synth.skeleton.joint_names) == list(CMU_SKELETON.joint_names)
     clip = clips("cmu", "test", data_root, fps=synth.fps)[0] if is_cmu else None
-    W, J = synth.window, synth.skeleton.num_joints
-    window = clip.positions[:W] if clip is not None and clip.num_frames >= W else np.zeros((W, J, 3), np.float32)
-    mask = np.zeros((W, J), bool)
-    mask[:10] = True
-    rows, data = [], {"matmul_gflops": peak, "threads": torch.get_num_threads(), "device": str(synth.device),
-                      "synthesis": {}, "training": {}}
-    for k in progress_bar(samples, "speed: synthesis", progress):
-        sec, best = _timings(lambda: synth.complete(window, mask, samples=k, seed=0), repeats)
-        flops = count_flops(lambda: synth.complete_batch(window[None], mask, samples=k, seed=0))
-        data["synthesis"][k] = {"ms_per_call": 1000 * sec, "ms_per_call_fastest": 1000 * best,
-                                "ms_per_sample": 1000 * sec / k, "flops_per_call": flops}
+    W, J, long = synth.window, synth.skeleton.num_joints, 128
+    frames = clip.positions if clip is not None and clip.num_frames >= long else np.zeros((long, J, 3), np.float32)
+    window_mask = np.zeros((W, J), bool)
+    window_mask[:10] = True
+    requests = [(f"{W}-frame window, predict:10", frames[:W], window_mask),
+                (f"{long}-frame request, predict:25", frames[:long], "predict:25")]
+    rows, data = [], {"matmul_gflops": peak, "matmul_gflops_bf16": peak_bf16, "threads": torch.get_num_threads(),
+                      "device": str(synth.device), "synthesis": {}, "training": {}}
+    for (what, positions, mask), k in progress_bar([(r, k) for r in requests for k in samples], "speed: synthesis",
+                                                   progress):
+        run = lambda: synth.complete(positions, mask, samples=k, seed=0)
+        sec, best = _timings(run, repeats)
+        flops = count_flops(run)
+        data["synthesis"][f"{what}, K={k}"] = {"ms_per_call": 1000 * sec, "ms_per_call_fastest": 1000 * best,
+                                                "ms_per_sample": 1000 * sec / k, "flops_per_call": flops}
         achieved = flops / sec / 1e9
-        rows.append([f"synthesis, {W}-frame window, K={k}",
+        rows.append([f"synthesis, {what}, K={k}",
                      f"{1000 * sec:.1f} ms/call, fastest {1000 * best:.1f} ({1000 * sec / k:.2f} ms/sample)",
-                     flops / 1e9, achieved, peak, 100 * achieved / peak])
+                     flops / 1e9, achieved, peak, peak_bf16, 100 * achieved / peak])
+    # the same long request under bf16 autocast: how far it lands from float32, and how fast it is
+    what, positions, mask = requests[-1]
+    k = max(samples)
+    float32 = np.stack([m.positions for m in synth.complete(positions, mask, samples=k, seed=0)])
+
+    def bf16():
+        with torch.autocast("cpu", dtype=torch.bfloat16):
+            return synth.complete(positions, mask, samples=k, seed=0)
+
+    sec, best = _timings(bf16, repeats)
+    moved = float(np.linalg.norm(np.stack([m.positions for m in bf16()]) - float32, axis=-1).max())
+    data["synthesis"]["bf16"] = {"request": f"{what}, K={k}", "ms_per_call": 1000 * sec,
+                                 "max_distance_from_float32_mm": 1000 * moved}
+    rows.append([f"synthesis, {what}, K={k}, bf16 autocast (not used)",
+                 f"{1000 * sec:.1f} ms/call; up to {1000 * moved:.1f} mm from float32", flops / 1e9,
+                 flops / sec / 1e9, peak, peak_bf16, 100 * flops / sec / 1e9 / peak_bf16])
     for name in progress_bar(presets, "speed: training", progress):
         r = train_throughput(name, data_root, batch=(train_batch or {}).get(name))
         data["training"][name] = r
         achieved = r["flops_per_sample"] * r["samples_per_sec"] / 1e9
         rows.append([f"training, preset {name} (batch {r['batch']}, window {r['window']})",
                      f"{r['samples_per_sec']:.1f} samples/s", r["flops_per_sample"] / 1e9, achieved, peak,
-                     100 * achieved / peak])
+                     peak_bf16, 100 * achieved / peak])
     table = Table(f"speed on {synth.device} with {torch.get_num_threads()} thread(s)",
-                  ["what", "measured", "GFLOP per item", "achieved GFLOP/s", "matmul GFLOP/s", "% of matmul"],
-                  rows, digits=2)
+                  ["what", "measured", "GFLOP per item", "achieved GFLOP/s", "float32 matmul GFLOP/s",
+                   "bf16 matmul GFLOP/s", "% of matmul"], rows, digits=2)
     return EvalResult("speed", "Synthesis and training speed", checkpoint_name(synth),
                       {"samples": list(samples), "repeats": repeats, "presets": list(presets),
                        "train_batch": train_batch or {}}, [f"synthesis window: first {W} frames of a CMU test clip"],
@@ -173,14 +198,14 @@ def run(checkpoint=None, data_root=None, presets=("cpu", "paper"), steps: dict[s
         repeats: int = 5, progress: bool = True) -> EvalResult:
     """`speed` for synthesis, with bench_train.py's training rows merged into its table."""
     result = speed(checkpoint, data_root, repeats=repeats, presets=(), progress=progress)
-    peak = result.data["matmul_gflops"]
+    peak, peak_bf16 = result.data["matmul_gflops"], result.data["matmul_gflops_bf16"]
     steps = steps or {}
     rows = training_rows(list(presets), steps.get("timed", 3), steps.get("warmup", 1))
     for r in rows:
         achieved = r["flops_per_sample"] * r["samples_per_s"] / 1e9
         result.tables[0].rows.append([f"training, preset {r['preset']} (batch {r['batch_size']}, window {r['window']})",
                                       f"{r['samples_per_s']:.1f} samples/s", r["flops_per_sample"] / 1e9, achieved,
-                                      peak, 100 * achieved / peak])
+                                      peak, peak_bf16, 100 * achieved / peak])
         result.data["training"][r["preset"]] = r
     result.notes.append("Training rows come from benchmarks/bench_train.py: the real Trainer (masks, both CVAE paths, "
                         "discriminators, classifier, optimisers) on synthetic clips of the CMU skeleton, each preset at "

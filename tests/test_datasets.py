@@ -43,3 +43,52 @@ def test_unknown_datasets_and_splits_are_user_errors(data_root: Path):
         load_clips("nonsense", "train", data_root)
     with pytest.raises(MotionsynthError, match="split must be 'train' or 'test'"):
         DATASETS["cmu"].files("validation", data_root)
+
+
+def test_mirrored_windows_swap_sides_and_left_right_labels(data_root: Path):
+    import numpy as np
+
+    from motionsynth.datasets import WindowDataset
+    from motionsynth.skeleton import mirrored_name
+
+    clips = [c for c in load_clips("bandai", "test", data_root)
+             if c.labels["action"] in ("walk-turn-left", "walk-turn-right", "walk")]
+    data = WindowDataset(clips, 30.0, 32)
+    windows, labels = data.sample(6, np.random.default_rng(0), rotate=False)
+    mirrored, swapped = data.mirrored(windows, labels)
+    sk = data.skeleton
+    left, right = sk.joint_names.index("Hand_L"), sk.joint_names.index("Hand_R")
+    # the left hand goes where the right hand was, reflected in x; the midline stays on its own joint
+    np.testing.assert_allclose(mirrored[:, :, left], windows[:, :, right] * [-1, 1, 1], atol=1e-6)
+    np.testing.assert_allclose(mirrored[:, :, 0], windows[:, :, 0] * [-1, 1, 1], atol=1e-6)
+    # bone lengths are those of the same skeleton (the mirror pairs parents with parents)
+    np.testing.assert_allclose(np.sort(sk.bone_lengths(mirrored), -1), np.sort(sk.bone_lengths(windows), -1),
+                               atol=1e-5)
+    names = data.labels["action"]
+    for a, b in zip(labels["action"], swapped["action"]):
+        assert names[b] == mirrored_name(names[a], names)
+        assert names[a] != "walk-turn-left" or names[b] == "walk-turn-right"
+    # a sided label whose other side the data lacks becomes no label rather than a wrong one
+    lonely = WindowDataset([c for c in clips if c.labels["action"] != "walk-turn-right"], 30.0, 32)
+    turn = lonely.labels["action"].index("walk-turn-left")
+    _, out = lonely.mirrored(windows[:2], {"action": np.array([turn, -1])})
+    assert out["action"].tolist() == [-1, -1]
+    # twice mirrored is the window itself
+    again, _ = data.mirrored(mirrored, swapped)
+    np.testing.assert_allclose(again, windows, atol=1e-6)
+    # a share of 1 mirrors every window; the default draws nothing extra from the random stream
+    a, _ = data.sample(4, np.random.default_rng(1), rotate=False, mirror=1.0)
+    b, _ = data.sample(4, np.random.default_rng(1), rotate=False)
+    np.testing.assert_allclose(a, data.mirrored(b, {})[0], atol=1e-6)
+
+
+def test_a_skeleton_without_mirror_pairs_is_refused():
+    import numpy as np
+
+    from motionsynth.errors import SkeletonError
+    from motionsynth.skeleton import Skeleton
+
+    # a left hand on the spine and a right hand on the left arm: names pair up, parents do not
+    sk = Skeleton("odd", ("hips", "arm_L", "hand_L", "hand_R"), (-1, 0, 1, 0), np.ones((4, 3), np.float32))
+    with pytest.raises(SkeletonError, match="mirror"):
+        sk.mirror_joints()

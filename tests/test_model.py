@@ -322,3 +322,82 @@ def test_sample_from_a_given_prior_uses_its_gaussian():
     assert (model.sample(x, mask, temperature=0.0, prior=zero) - model.sample(x, mask, temperature=0.0)).abs().max() > 1e-3
     mu, logvar = model.posterior(x, mask)
     assert mu.shape == logvar.shape == (B, 8, 4)
+
+
+def _push_modulation(model: CVAE) -> None:
+    """A fresh model's AAM starts near identity: push its convolutions so that labels change the output."""
+    with torch.no_grad():
+        for m in model.modules():
+            if type(m).__name__ == "ActionAdaptiveModulation" and m.enabled:
+                m.gamma.parametrizations.weight.original.normal_()
+                m.beta.parametrizations.weight.original.normal_()
+
+
+def test_modulation_computed_once_per_label_pair_equals_every_row_its_own():
+    """The decoder modulates each row with the AAM of its own labels, whether the batch shares one label pair,
+    holds several (computed once per distinct pair) or is decoded row by row."""
+    torch.manual_seed(0)
+    model = CVAE(tiny(residual=True)).eval()
+    _push_modulation(model)
+    series, mask = batch(32, "predict:10")
+    noise = torch.randn(B, model.cfg.latent_channels, 4)
+    action, style = labels([2, 2, 5], [1, 1, -1])  # rows 0 and 1 share a pair
+    together = model.sample(series, mask, action, style, base=series.clone(), noise=noise)
+    alone = torch.cat([model.sample(series[i:i + 1], mask[i:i + 1], action[i:i + 1], style[i:i + 1],
+                                    base=series[i:i + 1].clone(), noise=noise[i:i + 1]) for i in range(B)])
+    torch.testing.assert_close(together, alone, atol=1e-5, rtol=0)
+    cond = model.decoder.condition(action, style, B, 32, series.device)
+    assert cond.rows.tolist()[0] == cond.rows.tolist()[1] != cond.rows.tolist()[2]
+    assert cond.modulations[0][0][0].shape[0] == 2  # two distinct pairs, not three rows
+    assert model.decoder.condition(action[:1].repeat(B), style[:1].repeat(B), B, 32, series.device).rows is None
+    # a precomputed condition (what Synthesizer caches per label pair) gives the same samples
+    shared = model.decoder.condition(action[:1], style[:1], 1, 32, series.device)
+    torch.testing.assert_close(
+        model.sample(series, mask, action[:1].repeat(B), style[:1].repeat(B), base=series.clone(), noise=noise,
+                     condition=shared),
+        model.sample(series, mask, action[:1].repeat(B), style[:1].repeat(B), base=series.clone(), noise=noise))
+
+
+def test_encoder_runs_once_per_distinct_input_row_with_the_same_result():
+    from motionsynth.model import distinct_rows
+
+    torch.manual_seed(0)
+    model = CVAE(tiny()).eval()
+    series, mask = batch(32, "random:0.5")
+    mj = mask.float().transpose(1, 2)
+    rows = torch.tensor([0, 1, 0, 2, 1])  # five rows, three distinct
+    calls = []
+
+    def features(x, m):
+        calls.append(len(x))
+        return model.encoder.features(x, m)
+
+    with torch.no_grad():
+        deduped = distinct_rows(features, series[rows], mj[rows])
+        direct = model.encoder.features(series[rows], mj[rows])
+        same = distinct_rows(features, series[[1, 1, 1]], mj[[1, 1, 1]])
+    assert calls == [3, 1]
+    for a, b in zip(deduped, direct):
+        torch.testing.assert_close(a, b, atol=1e-5, rtol=0)
+    for a, b in zip(same, direct):
+        torch.testing.assert_close(a, b[[1, 4, 1]], atol=1e-5, rtol=0)
+
+
+def test_both_branches_in_one_decoder_pass_equal_two_passes():
+    torch.manual_seed(0)
+    model = CVAE(tiny(residual=True)).eval()
+    _push_modulation(model)
+    series, mask = batch(32, "inbetween:5:20")
+    action, style = labels([0, 3, -1], [2, -1, 2])
+    z = torch.randn(B, model.cfg.latent_channels, 4)
+    eps = (z, torch.randn_like(z))
+    with torch.no_grad():
+        out = model(series, mask, action, style, noise=eps, base=series.clone())
+        m = CVAE.channel_mask(mask)
+        visible_in = series * m + series.clone() * (1 - m)
+        feats = model.encoder.features(visible_in, mask.float().transpose(1, 2))
+        cond = model.decoder.condition(action, style, B, 32, series.device)
+        mu, logvar = model.encoder.gaussian(model.encoder.prior_head, feats[-1])
+        gen = model.decoder(mu + eps[1] * torch.exp(0.5 * logvar), feats, cond, series.clone())
+    for a, b in zip(out["gen"], gen):
+        torch.testing.assert_close(a, b, atol=1e-5, rtol=0)

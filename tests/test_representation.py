@@ -252,6 +252,56 @@ def test_hold_bone_lengths_moves_only_synthesised_joints_to_their_lengths():
     assert bone_lengths_of(x * 2, np.ones((5, 4), bool), parents, rest)[1] == pytest.approx(2.0)
 
 
+def _visit_bones_one_by_one(positions, mask, parents, lengths, rounds=20):
+    """The projection's definition, bone after bone (what `hold_bone_lengths` must reproduce in waves)."""
+    from motionsynth.skeleton import topological_order
+
+    out = np.array(positions, np.float32, copy=True)
+    free = ~np.broadcast_to(mask, out.shape[:-1])
+    for _ in range(rounds):
+        for j in topological_order(parents):
+            p = parents[j]
+            if p < 0:
+                continue
+            bone = out[..., j, :] - out[..., p, :]
+            norm = np.linalg.norm(bone, axis=-1, keepdims=True)
+            stretch = np.where(norm > 1e-9, 1.0 - lengths[j] / np.maximum(norm, 1e-9), 0.0) * bone
+            share = np.maximum(free[..., j].astype(np.float32) + free[..., p], 1.0)[..., None]
+            out[..., j, :] -= stretch * free[..., j, None] / share
+            out[..., p, :] += stretch * free[..., p, None] / share
+    return out
+
+
+@pytest.mark.parametrize("name", ["cmu", "bandai"])
+def test_bone_waves_visit_every_bone_in_order_and_reproduce_the_one_by_one_projection(name):
+    import motionsynth
+    from motionsynth.representation import bone_waves, hold_bone_lengths
+    from motionsynth.skeleton import topological_order
+
+    skeleton = motionsynth.load(name).skeleton
+    parents = skeleton.parents
+    bones = [(j, parents[j]) for j in topological_order(parents) if parents[j] >= 0]
+    waves = bone_waves(bones, rounds=3)
+    assert sorted(np.concatenate(waves).tolist()) == sorted(list(range(len(bones))) * 3)  # each bone once a round
+    for wave in waves:  # no joint twice in a wave
+        joints = [q for b in wave for q in bones[b]]
+        assert len(joints) == len(set(joints))
+    assert len(bone_waves(bones, 20)) < 20 * len(bones) / 4  # the point of them: far fewer steps than visits
+    # a stretched sample, half its entries given: waves and one-by-one visits agree to float32 rounding
+    rng = np.random.default_rng(0)
+    rest = skeleton.rest_positions().astype(np.float32)
+    x = rest[None, None] + rng.normal(0, 0.05, (3, 16) + rest.shape).astype(np.float32)
+    mask = rng.random((16, len(parents))) < 0.5
+    lengths = skeleton.rest_bone_lengths
+    np.testing.assert_allclose(hold_bone_lengths(x, mask, parents, lengths),
+                               _visit_bones_one_by_one(x, mask, parents, lengths), atol=1e-6)
+    # any memory layout (a strided view once came back unprojected)
+    np.testing.assert_array_equal(hold_bone_lengths(np.asfortranarray(x), mask, parents, lengths),
+                                  hold_bone_lengths(x, mask, parents, lengths))
+    np.testing.assert_array_equal(hold_bone_lengths(x[:, ::2], mask[::2], parents, lengths),
+                                  hold_bone_lengths(np.ascontiguousarray(x[:, ::2]), mask[::2], parents, lengths))
+
+
 def test_velocity_continuation_carries_the_last_velocity_on_damped():
     from motionsynth.representation import velocity_continuation
 

@@ -167,10 +167,11 @@ def test_missing_entries_are_never_read(synth, clip):
 
 
 def test_motion_at_another_rate_is_resampled_with_its_mask(synth, clip):
-    """A 120 fps motion with a mask array at 120 fps: both go to the model's 60 fps (every 2nd frame)."""
+    """With rate="model", a 120 fps motion with a mask array at 120 fps: both go to the model's 60 fps (every 2nd
+    frame) and so do the samples (the default, rate="input", returns them at 120 fps: tests/test_frame_rate.py)."""
     fast = Motion(np.repeat(clip.positions, 2, axis=0), synth.skeleton, 120.0)
     mask120 = parse_mask("predict:60", fast.num_frames, synth.skeleton)  # the first 0.5 s
-    out = synth.complete(fast, mask120, samples=1, seed=0)[0]
+    out = synth.complete(fast, mask120, samples=1, seed=0, rate="model")[0]
     assert out.num_frames == T and out.fps == 60.0
     assert out.extras["mask"][:30].all() and not out.extras["mask"][30:].any()
     assert np.array_equal(out.positions[:30], clip.positions[:30])

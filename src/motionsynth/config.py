@@ -68,6 +68,9 @@ class TrainConfig:
     # Not in the paper: past a joint's given frames the base moves on at its last velocity, damped by this factor
     # a frame, instead of holding the last pose (representation.velocity_continuation); 0 holds.
     velocity_damping: float = 0.0
+    # Not in the paper: this share of the training windows mirrored left to right (joints and left/right labels
+    # swapped; datasets.WindowDataset.mirrored): twice the poses from the same clips.
+    mirror: float = 0.0
     seed: int = 0
     log_every: int = 10
     val_every: int = 500
@@ -87,6 +90,8 @@ class TrainConfig:
             raise ValueError("w_speed measures joint speeds on positions: it needs appearance_unit_m > 0")
         if not 0.0 <= self.velocity_damping < 1.0:
             raise ValueError(f"velocity_damping must be in [0, 1), got {self.velocity_damping}")
+        if not 0.0 <= self.mirror <= 1.0:
+            raise ValueError(f"mirror must be a share in [0, 1], got {self.mirror}")
 
 
 @dataclass

@@ -16,7 +16,7 @@ from motionsynth.formats import bandai
 from motionsynth.motion import Motion
 from motionsynth.paths import DataRootError, dataset_dir
 from motionsynth.representation import rotate_about_y
-from motionsynth.skeleton import Skeleton
+from motionsynth.skeleton import Skeleton, side_swapped
 
 
 # --------------------------------------------------------------------------------------------- descriptions
@@ -249,8 +249,10 @@ class WindowDataset:
         return {k: (names.index(clip.labels[k]) if clip.labels.get(k) in names else -1)
                 for k, names in self.labels.items()}
 
-    def sample(self, batch: int, rng: np.random.Generator, rotate: bool = True) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-        """(B, T, J, 3) random windows and their label indices {"action": (B,), "style": (B,)}."""
+    def sample(self, batch: int, rng: np.random.Generator, rotate: bool = True, mirror: float = 0.0
+               ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """(B, T, J, 3) random windows and their label indices {"action": (B,), "style": (B,)}; with ``mirror``
+        > 0 that share of the windows is mirrored left to right (`mirrored`)."""
         clip_idx = rng.choice(len(self.clips), size=batch, p=self._p)
         starts = (rng.random(batch) * self._counts[clip_idx]).astype(np.int64)
         yaw = rng.uniform(-np.pi, np.pi, size=batch) if rotate else np.zeros(batch)
@@ -260,7 +262,25 @@ class WindowDataset:
             out[b] = rotate_about_y(self.clips[c].positions[s : s + self.window], yaw[b], self.root)
             for k, v in self.label_indices(self.clips[c]).items():
                 labels[k][b] = v
+        if mirror > 0:  # drawn only when asked for, so that runs without it keep their random stream
+            flip = rng.random(batch) < mirror
+            out[flip], mirrored_labels = self.mirrored(out[flip], {k: v[flip] for k, v in labels.items()})
+            for k, v in mirrored_labels.items():
+                labels[k][flip] = v
         return out, labels
+
+    def mirrored(self, windows: np.ndarray, labels: dict[str, np.ndarray]) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """(N, T, J, 3) windows reflected in a vertical plane with left and right joints swapped
+        (`Skeleton.mirror_joints`), and their label indices with left and right swapped where the names say so
+        (``walk-turn-left`` <-> ``walk-turn-right``): a mirrored walk is a walk of the same skeleton."""
+        out = windows[:, :, list(self.skeleton.mirror_joints())] * np.array([-1.0, 1.0, 1.0], np.float32)
+        swapped = {}
+        for k, v in labels.items():
+            names = self.labels.get(k, [])
+            # a sided label whose other side the data lacks (only walk-turn-left known) becomes no label
+            other = [names.index(m) if m in names else -1 for m in map(side_swapped, names)]
+            swapped[k] = np.array(other + [-1], np.int64)[v]  # index -1 (no label) stays -1
+        return out.astype(np.float32), swapped
 
     def sliding_windows(self, stride: int) -> tuple[np.ndarray, list[tuple[int, int]]]:
         """Every window at the given stride: (N, T, J, 3) and the (clip index, start frame) of each."""

@@ -247,8 +247,9 @@ def objective(out: dict[str, Any], batch: dict[str, Any], tc: TrainConfig,
         act, sty = batch["action"], batch["style"]
         fake = completed(x, out["gen" if tc.two_branch else "rec"][-1], m)
         logs["adv"] = lsgan_generator_loss(critics.disc(fake, act, sty))
-        logs["fm"] = feature_matching_loss(critics.disc_rec.features(out["rec"][-1], act, sty),
-                                           critics.disc_rec.features(x, act, sty))
+        with torch.no_grad():  # the real series' features are targets only
+            real_features = critics.disc_rec.features(x, act, sty)
+        logs["fm"] = feature_matching_loss(critics.disc_rec.features(out["rec"][-1], act, sty), real_features)
         total = total + tc.w_adversarial * logs["adv"] + tc.w_feature_matching * logs["fm"]
         if critics.classifier is not None:
             known = share([(batch["action"] >= 0).sum()])

@@ -11,6 +11,7 @@ encoder and decoder only with ``ModelConfig.generator_spectral_norm``, the defau
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import torch
 import torch.nn as nn
@@ -41,6 +42,17 @@ def act(x: torch.Tensor) -> torch.Tensor:
     return F.leaky_relu(x, LEAK)
 
 
+def pool_time(x: torch.Tensor, length: int) -> torch.Tensor:
+    """(..., T) -> (..., length) means over equal runs of frames (``adaptive_avg_pool1d``'s values; a reshape and
+    a mean are twice as fast on CPUs when ``length`` divides T)."""
+    T = x.shape[-1]
+    if T == length:
+        return x
+    if T % length:
+        return F.adaptive_avg_pool1d(x, length)
+    return x.unflatten(-1, (length, T // length)).mean(-1)
+
+
 # ------------------------------------------------------------------------------------------------ blocks
 class StartBlock(nn.Module):
     """First residual block of the encoder and discriminators (paper Fig. 2a): (B, cin, T) -> (B, cout, T)."""
@@ -64,13 +76,16 @@ class ResBlock(nn.Module):
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         y = self.conv2(act(self.conv1(act(x)))) + self.skip(x)
-        return F.avg_pool1d(y, 2) if self.down else y
+        return pool_time(y, y.shape[-1] // 2) if self.down else y
 
 
 class ActionAdaptiveModulation(nn.Module):
     """AAM: instance-normalised features modulated as ``x * (1 + gamma) + beta`` (SPADE-style), with gamma and
     beta from small convolutions over the condition map (one-hot labels repeated over time + time encoding).
-    With ``enabled=False`` it is plain instance normalisation (the "no AAM" ablation)."""
+    With ``enabled=False`` it is plain instance normalisation (the "no AAM" ablation).
+
+    The modulation depends on the condition only, so it is computed once per distinct condition of a batch
+    (`modulation`) and applied to every row that has it (`forward`)."""
 
     def __init__(self, channels: int, cond_channels: int, hidden: int = 64, enabled: bool = True, sn: bool = True):
         super().__init__()
@@ -80,13 +95,22 @@ class ActionAdaptiveModulation(nn.Module):
             self.shared = sn_conv(cond_channels, hidden, sn=sn)
             self.gamma, self.beta = sn_conv(hidden, channels, sn=sn), sn_conv(hidden, channels, sn=sn)
 
-    def forward(self, x: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
-        """x (B, C, t), cond (B, cond_channels, t) at the same t."""
-        x = self.norm(x)
+    def modulation(self, cond: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor] | None:
+        """(1 + gamma, beta), each (U, C, t), for U condition maps (U, cond_channels, t); None when disabled."""
         if not self.enabled:
-            return x
+            return None
         h = act(self.shared(cond))
-        return x * (1 + self.gamma(h)) + self.beta(h)
+        return 1 + self.gamma(h), self.beta(h)
+
+    def forward(self, x: torch.Tensor, modulation: tuple[torch.Tensor, torch.Tensor] | None,
+                rows: torch.Tensor | None = None) -> torch.Tensor:
+        """x (B, C, t) normalised and modulated by ``modulation`` (from `modulation`, at the same t): row b takes
+        condition ``rows[b]``, or the only one when ``rows`` is None."""
+        x = self.norm(x)
+        if modulation is None:
+            return x
+        scale, shift = modulation if rows is None else (m.index_select(0, rows) for m in modulation)
+        return x * scale + shift
 
 
 class UpBlock(nn.Module):
@@ -100,12 +124,16 @@ class UpBlock(nn.Module):
         self.conv1, self.conv2 = sn_conv(cin, cout, sn=sn), sn_conv(cout, cout, sn=sn)
         self.skip = sn_conv(cin, cout, 1, sn)
 
-    def forward(self, x: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
-        """cond is given at the output resolution."""
+    def modulation(self, cond: torch.Tensor) -> tuple:
+        """The two AAMs' modulations for condition maps (U, cond_channels, t) at the output resolution."""
+        return self.norm1.modulation(cond), self.norm2.modulation(cond)
+
+    def forward(self, x: torch.Tensor, modulation: tuple, rows: torch.Tensor | None = None) -> torch.Tensor:
+        """``modulation`` from `modulation`; ``rows`` as in `ActionAdaptiveModulation.forward`."""
         if self.up:
             x = F.interpolate(x, scale_factor=2, mode="nearest")
-        h = self.conv1(act(self.norm1(x, cond)))
-        h = self.conv2(act(self.norm2(h, cond)))
+        h = self.conv1(act(self.norm1(x, modulation[0], rows)))
+        h = self.conv2(act(self.norm2(h, modulation[1], rows)))
         return h + self.skip(x)
 
 
@@ -126,14 +154,27 @@ class Attention(nn.Module):
         self.scale = nn.Parameter(torch.zeros(1))
 
     def forward(self, x: torch.Tensor, context: torch.Tensor | None = None) -> torch.Tensor:
-        ctx = x if context is None else context
         B, C, t = x.shape
 
         def split(y: torch.Tensor) -> torch.Tensor:  # (B, C, n) -> (B, heads, n, C/heads)
-            return y.view(B, self.heads, C // self.heads, -1).transpose(2, 3)
+            return y.reshape(B, self.heads, C // self.heads, -1).transpose(2, 3)
 
-        attn = F.scaled_dot_product_attention(split(self.q(x)), split(self.k(ctx)), split(self.v(ctx)))
+        # One product for the projections that read the same input (fewer, larger ops on CPUs)
+        if context is None:
+            q, k, v = fused_conv1x1((self.q, self.k, self.v), x).chunk(3, dim=1)
+        else:
+            q = self.q(x)
+            k, v = fused_conv1x1((self.k, self.v), context).chunk(2, dim=1)
+        attn = F.scaled_dot_product_attention(split(q), split(k), split(v))
         return x + self.scale * self.out(attn.transpose(2, 3).reshape(B, C, t))
+
+
+def fused_conv1x1(convs: tuple[nn.Module, ...], x: torch.Tensor) -> torch.Tensor:
+    """The outputs of several 1x1 convolutions of the same input, stacked along channels, as one convolution
+    (their weights read through any spectral-norm parametrisation, as each module's own call would)."""
+    weight = torch.cat([c.weight for c in convs])
+    bias = torch.cat([c.bias for c in convs])
+    return F.conv1d(x, weight, bias)
 
 
 def time_encoding(length: int, channels: int, device: torch.device) -> torch.Tensor:
@@ -221,36 +262,54 @@ class Decoder(nn.Module):
         self.register_buffer("smooth_kernel", torch.tensor([0.25, 0.5, 0.25]).repeat(K, 1, 1), persistent=False)
 
     def condition(self, action: torch.Tensor | None, style: torch.Tensor | None, batch: int, length: int,
-                  device: torch.device) -> torch.Tensor:
-        """(B, cond_channels, T) condition map: one-hot action, one-hot style, time encoding."""
+                  device: torch.device) -> "Condition":
+        """The labels and time encoding that modulate every block (one-hot action, one-hot style, time encoding,
+        (cond_channels, T) per distinct label pair), with each block's AAM modulations computed from them."""
         labels = torch.cat([one_hot(action, self.cfg.num_actions, batch, device),
                             one_hot(style, self.cfg.num_styles, batch, device)], dim=1)
-        t_enc = time_encoding(length, self.cfg.time_channels, device)[None].expand(batch, -1, -1)
-        return torch.cat([labels[:, :, None].expand(-1, -1, length), t_enc], dim=1)
+        if batch == 0 or bool((labels == labels[:1]).all()):
+            distinct, rows = labels[:1], None  # every sample of a request shares its labels
+        else:
+            distinct, rows = torch.unique(labels, dim=0, return_inverse=True)
+        U = distinct.shape[0]
+        t_enc = time_encoding(length, self.cfg.time_channels, device)[None].expand(U, -1, -1)
+        maps = torch.cat([distinct[:, :, None].expand(-1, -1, length), t_enc], dim=1)
+        modulations = [block.modulation(pool_time(maps, length >> (3 - s))) for s, block in enumerate(self.blocks)]
+        return Condition(length, modulations, rows)
 
-    def forward(self, z: torch.Tensor, visible: list[torch.Tensor], cond: torch.Tensor,
+    def forward(self, z: torch.Tensor, visible: list[torch.Tensor], cond: "Condition",
                 base: torch.Tensor | None = None) -> list[torch.Tensor]:
-        """z (B, Z, T/8), visible = encoder features of the visible part, cond (B, Cc, T), optional base (B, K, T)
-        -> [(B, K, T/8), (B, K, T/4), (B, K, T/2), (B, K, T)]. With a base (the linear interpolation of the given
-        entries) each output is the down-sampled base plus a tanh residual."""
+        """z (B, Z, T/8), visible = encoder features of the visible part, cond from `condition`, optional base
+        (B, K, T) -> [(B, K, T/8), (B, K, T/4), (B, K, T/2), (B, K, T)]. With a base (the linear interpolation of
+        the given entries) each output is the down-sampled base plus a tanh residual."""
         outputs: list[torch.Tensor] = []
         h = self.inp(z)
         for s, block in enumerate(self.blocks):  # s = 0..3 for T/8, T/4, T/2, T
             if s > 0:
                 h = torch.cat([h, outputs[-1]], 1)  # the block upsamples both together
-            length = cond.shape[-1] >> (3 - s)
-            c = F.adaptive_avg_pool1d(cond, length)
-            h = block(h, c) + visible[3 - s]
+            length = cond.length >> (3 - s)
+            h = block(h, cond.modulations[s], cond.rows) + visible[3 - s]
             if self.self_attn is not None and s < 3:
                 h = self.self_attn[s](h)
                 h = self.cross_attn[s](h, visible[3 - s])
             pose = torch.tanh(self.to_pose[s](act(h)))
             if base is not None:
-                pose = self.residual_scale[s] * pose + F.adaptive_avg_pool1d(base, length)
+                pose = self.residual_scale[s] * pose + pool_time(base, length)
             outputs.append(pose)
         last = F.pad(outputs[-1], (1, 1), mode="replicate")
         outputs[-1] = F.conv1d(last, self.smooth_kernel, groups=last.shape[1])
         return outputs
+
+
+@dataclass
+class Condition:
+    """What the labels and the time encoding do to a decoder pass: per block, its AAMs' modulations for each
+    distinct label pair of the batch (`Decoder.condition`), and ``rows`` (B,), the pair of each batch row (None:
+    one pair for all). Both branches of a training step share one."""
+
+    length: int  # T
+    modulations: list[tuple]
+    rows: torch.Tensor | None
 
 
 class CVAE(nn.Module):
@@ -296,9 +355,15 @@ class CVAE(nn.Module):
         cond = self.decoder.condition(action, style, B, T, series.device)
         out: dict[str, object] = {"prior": prior, "posterior": posterior}
         eps_q, eps_p = noise if noise is not None else (torch.randn_like(prior[0]), torch.randn_like(prior[0]))
-        out["rec"] = self.decoder(reparameterise(*posterior, eps_q), visible, cond, base)
-        if two_branch:
-            out["gen"] = self.decoder(reparameterise(*prior, eps_p), visible, cond, base)
+        z_q = reparameterise(*posterior, eps_q)
+        if not two_branch:
+            out["rec"] = self.decoder(z_q, visible, cond, base)
+            return out
+        # Both branches in one decoder pass over 2B rows (fewer, larger ops; each row's result is its own)
+        twice = lambda x: None if x is None else torch.cat([x, x])
+        both = self.decoder(torch.cat([z_q, reparameterise(*prior, eps_p)]), [twice(v) for v in visible],
+                            Condition(cond.length, cond.modulations, twice(cond.rows)), twice(base))
+        out["rec"], out["gen"] = [y[:B] for y in both], [y[B:] for y in both]
         return out
 
     @torch.no_grad()
@@ -313,21 +378,42 @@ class CVAE(nn.Module):
                style: torch.Tensor | None = None, generator: torch.Generator | None = None,
                temperature: float = 1.0, base: torch.Tensor | None = None,
                noise: torch.Tensor | None = None,
-               prior: tuple[torch.Tensor, torch.Tensor] | None = None) -> torch.Tensor:
+               prior: tuple[torch.Tensor, torch.Tensor] | None = None,
+               condition: Condition | None = None) -> torch.Tensor:
         """Prior-path synthesis: (B, K, T) given series and (B, T, J) mask -> (B, K, T), given entries copied back.
         ``noise`` (B, Z, T/8) replaces the draw from ``generator`` when the caller fixes it; ``prior`` (mu, logvar)
-        replaces the conditional prior's Gaussian (generation from a `LatentBank`)."""
+        replaces the conditional prior's Gaussian (generation from a `LatentBank`); ``condition`` replaces
+        ``self.decoder.condition(action, style, ...)`` (a caller that samples many windows with one label pair
+        computes it once)."""
         B, _, T = series.shape
         m = self.channel_mask(mask)
         base = base if self.cfg.residual else None
         visible_in = series * m + (base * (1 - m) if base is not None else 0.0)
-        feats = self.encoder.features(visible_in, mask.float().transpose(1, 2))
+        feats = distinct_rows(lambda x, mj: self.encoder.features(x, mj), visible_in, mask.float().transpose(1, 2))
         mu, logvar = self.encoder.gaussian(self.encoder.prior_head, feats[-1]) if prior is None else prior
         eps = (noise.to(mu.device, mu.dtype) if noise is not None
                else torch.randn(mu.shape, generator=generator, device=mu.device, dtype=mu.dtype))
         z = mu + temperature * eps * torch.exp(0.5 * logvar)
-        out = self.decoder(z, feats, self.decoder.condition(action, style, B, T, series.device), base)[-1]
+        if condition is None:
+            condition = self.decoder.condition(action, style, B, T, series.device)
+        out = self.decoder(z, feats, condition, base)[-1]
         return m * series + (1 - m) * out
+
+
+def distinct_rows(fn, *inputs: torch.Tensor) -> list[torch.Tensor]:
+    """``fn(*inputs)`` (a list of tensors with the batch first), evaluated once per distinct batch row of the
+    inputs: the K samples of a request share their given part, so the encoder need not see it K times."""
+    B = inputs[0].shape[0]
+    flat = torch.cat([x.reshape(B, -1) for x in inputs], dim=1)
+    if B <= 1:
+        return fn(*inputs)
+    if bool((flat == flat[:1]).all()):
+        return [y.expand(B, *y.shape[1:]) for y in fn(*(x[:1] for x in inputs))]
+    distinct, rows = torch.unique(flat, dim=0, return_inverse=True)
+    if len(distinct) == B:
+        return fn(*inputs)
+    first = torch.full((len(distinct),), B, dtype=torch.long).scatter_reduce(0, rows, torch.arange(B), "amin")
+    return [y[rows] for y in fn(*(x[first] for x in inputs))]
 
 
 def reparameterise(mu: torch.Tensor, logvar: torch.Tensor, eps: torch.Tensor) -> torch.Tensor:

@@ -170,9 +170,12 @@ def next_given_frame(mask: np.ndarray) -> np.ndarray:
 
 
 def gather_frames(x: np.ndarray, frames: np.ndarray) -> np.ndarray:
-    """x[b, frames[b, t, j], j] for every (b, t, j): (B, T, J, 3). Out-of-range frames are clipped (callers mask)."""
+    """x[b, frames[b, t, j], j] for every (b, t, j): (B, T, J, 3); ``frames`` (1, T, J) serves every b. Out-of-range
+    frames are clipped (callers mask)."""
     B, T, J = frames.shape
     idx = np.clip(frames, 0, x.shape[1] - 1)
+    if B == 1 and len(x) > 1:
+        return x[:, idx[0], np.arange(J)]
     rows = (np.arange(B)[:, None, None] * x.shape[1] + idx) * J + np.arange(J)  # flat indexing: no broadcast copies
     return np.ascontiguousarray(x).reshape(-1, x.shape[-1])[rows]
 
@@ -180,7 +183,8 @@ def gather_frames(x: np.ndarray, frames: np.ndarray) -> np.ndarray:
 def interpolate_in_time(x: np.ndarray, mask: np.ndarray) -> np.ndarray:
     """(B, T, J, 3) float64: each joint linearly interpolated in time between its given frames, the nearest given
     value held before the first and after the last. Entries of a joint given at no frame are meaningless (the
-    caller fills them); given entries are recomputed, not copied. ``mask`` is (B, T, J) bool."""
+    caller fills them); given entries are recomputed, not copied. ``mask`` is (B, T, J) bool, or (1, T, J) for
+    every window."""
     xf = np.asarray(x, np.float64)
     T = mask.shape[1]
     t = np.arange(T)[None, :, None]
@@ -285,13 +289,18 @@ class Representation:
         anchors = self.anchors(mask)
         has_any = mask.any(axis=(1, 2))
         filled = np.where(mask[..., None], positions, 0.0).astype(np.float32)
-        if has_any.any():
+        # The K samples of a request share their mask: its frame indices are then worked out once
+        shared = B > 1 and bool((mask == mask[:1]).all())
+        if shared and has_any[0]:
+            filled = np.where(mask[..., None], filled, interpolate_in_time(filled, mask[:1])).astype(np.float32)
+        elif has_any.any():
             some = mask[has_any]
             filled[has_any] = np.where(some[..., None], filled[has_any], interpolate_in_time(filled[has_any], some))
+        if has_any.any():
             r = slice(self.root, self.root + 1)
             if self.velocity_damping:
                 filled[:, :, r] += velocity_continuation(filled[:, :, r], mask[:, :, r], self.velocity_damping)
-            self._extrapolate_with_the_root(filled, mask)
+            self._extrapolate_with_the_root(filled, mask[:1] if shared else mask)
             if self.velocity_damping:
                 moving = np.ones(J, bool)
                 moving[self.root] = False
@@ -320,16 +329,16 @@ class Representation:
         window would otherwise stay where it was last seen while the body walks away)."""
         B, T, J, _ = filled.shape
         t = np.arange(T)[None, :, None]
-        first = mask.argmax(axis=1)[:, None, :]  # (B, 1, J)
+        first = mask.argmax(axis=1)[:, None, :]  # (B, 1, J), or (1, 1, J) for a mask shared by every window
         last = (T - 1 - mask[:, ::-1].argmax(axis=1))[:, None, :]
         outside = ((t < first) | (t > last)) & mask.any(axis=1)[:, None, :]
         outside[..., self.root] = False
         if not outside.any():
             return
-        edge = np.where(t < first, first, last)[..., None]  # (B, T, J, 1): the given frame whose offset is held
+        edge = np.where(t < first, first, last)  # (B, T, J): the given frame whose offset is held
+        at_edge = gather_frames(filled, edge) - gather_frames(filled[:, :, [self.root] * J], edge)
         root = filled[:, :, self.root : self.root + 1]  # (B, T, 1, 3)
-        at_edge = np.take_along_axis(filled, edge, axis=1) - np.take_along_axis(root, edge, axis=1)
-        filled[outside] = (root + at_edge)[outside]
+        filled[:] = np.where(outside[..., None], root + at_edge, filled)
 
     def _place_never_given(self, base: np.ndarray, positions: np.ndarray, mask: np.ndarray, never: np.ndarray) -> None:
         """In place on the (B, T, J, 3) normalised base: each never-given joint at its mean offset from its parent,
@@ -429,24 +438,58 @@ def hold_bone_lengths(positions: np.ndarray, mask: np.ndarray, parents: Sequence
     along the bone until it has its length, splitting the move when both ends are synthesised (so a bone from a
     synthesised parent to a given child is fixed by moving the parent). On a tree this converges in a few rounds
     wherever the given joints leave room. Always ``rounds`` rounds, so that an item's result does not depend on
-    the others in its batch. ``positions`` (..., T, J, 3), ``mask`` (..., T, J) or (T, J) True =
-    given, ``lengths`` (J,) or, one set per leading item, (B, J) for positions (B, ..., T, J, 3); returns float32
-    positions of the same shape."""
-    out = np.array(positions, np.float32, copy=True)
+    the others in its batch. ``positions`` (..., T, J, 3), ``mask`` (..., T, J) or (T, J) True = given,
+    ``lengths`` (J,) or, one set per leading item, (B, J) for positions (B, ..., T, J, 3); returns float32
+    positions of the same shape.
+
+    The visits run in `bone_waves`: bones that share no joint, visited at once, with the result of visiting
+    them one by one."""
+    out = np.array(positions, np.float32, copy=True, order="C")  # frames below must be a view of it
+    J = out.shape[-2]
     free = ~np.broadcast_to(mask, out.shape[:-1])
     lengths = np.asarray(lengths, np.float32)
-    per_item = lengths.shape[:-1] + (1,) * (out.ndim - lengths.ndim)  # (B, J) -> (B, 1, ..., 1) for one bone
+    lengths = np.broadcast_to(lengths.reshape(lengths.shape[:-1] + (1,) * (out.ndim - 1 - lengths.ndim) + (J,)),
+                              out.shape[:-1])
+    frames = out.reshape(-1, J, 3)
+    free, lengths = free.reshape(-1, J), lengths.reshape(-1, J)
+    rows = np.flatnonzero(free.any(axis=1))  # every frame is its own problem; frames with nothing free stay
+    if not len(rows):
+        return out
+    x = np.ascontiguousarray(frames[rows].transpose(1, 2, 0))  # (J, 3, N): a contiguous run per coordinate
+    free, lengths = free[rows].T, lengths[rows].T  # (J, N)
     bones = [(j, parents[j]) for j in topological_order(parents) if parents[j] >= 0]
-    bones = [(j, p, free[..., j], free[..., p]) for j, p in bones if (free[..., j] | free[..., p]).any()]
-    for _ in range(rounds):
-        for j, p, move_j, move_p in bones:
-            bone = out[..., j, :] - out[..., p, :]
-            norm = np.linalg.norm(bone, axis=-1, keepdims=True)
-            length = lengths[..., j].reshape(per_item)
-            # a zero-length synthesised bone has no direction to stretch along: it is left as it is
-            stretch = np.where(norm > 1e-9, 1.0 - length / np.maximum(norm, 1e-9), 0.0) * bone
-            share = move_j.astype(np.float32) + move_p
-            share = np.where(share > 0, 1.0 / np.maximum(share, 1.0), 0.0)[..., None]
-            out[..., j, :] -= stretch * share * move_j[..., None]
-            out[..., p, :] += stretch * share * move_p[..., None]
+    bones = [(j, p) for j, p in bones if (free[j] | free[p]).any()]
+    if not bones:
+        return out
+    child, parent = np.array(bones).T
+    ends_j, ends_p = free[child].astype(np.float32), free[parent].astype(np.float32)  # (bones, N)
+    share = np.maximum(ends_j + ends_p, 1.0)
+    # the part of a bone's correction each end takes: half each when both are synthesised, none when given
+    take_j, take_p, length = ends_j / share, ends_p / share, lengths[child]
+    for wave in bone_waves(bones, rounds):
+        j, p = child[wave], parent[wave]
+        xj, xp = x[j], x[p]
+        bone = xj - xp  # (n, 3, N)
+        norm = np.sqrt(np.einsum("bcn,bcn->bn", bone, bone))
+        # a zero-length synthesised bone has no direction to stretch along: it is left as it is
+        stretch = np.where(norm > 1e-9, 1.0 - length[wave] / np.maximum(norm, 1e-9), 0.0)
+        x[j] = xj - bone * (stretch * take_j[wave])[:, None]
+        x[p] = xp + bone * (stretch * take_p[wave])[:, None]
+    frames[rows] = x.transpose(2, 0, 1)
     return out
+
+
+def bone_waves(bones: Sequence[tuple[int, int]], rounds: int) -> list[np.ndarray]:
+    """``rounds`` passes over ``bones`` (in order) regrouped into waves: each wave a set of bone indices that share
+    no joint, every visit placed after the visits before it that touch one of its joints. Running the waves in
+    order gives the result of the visits one by one (38 bones x 20 rounds: 740 visits in 90 waves)."""
+    done_at: dict[int, int] = {}  # joint -> the wave of the last visit that touched it
+    waves: list[list[int]] = []
+    for _ in range(rounds):
+        for b, (j, p) in enumerate(bones):
+            w = max(done_at.get(j, -1), done_at.get(p, -1)) + 1
+            if w == len(waves):
+                waves.append([])
+            waves[w].append(b)
+            done_at[j] = done_at[p] = w
+    return [np.array(w) for w in waves]

@@ -122,6 +122,19 @@ class Skeleton:
             f"skeleton {self.name!r} has no body part or joint {name!r}; parts are {', '.join(sorted(self.parts))}"
         )
 
+    def mirror_joints(self) -> tuple[int, ...]:
+        """(J,) the joint on the other side of the body for each joint (itself on the midline), matched by name
+        (`mirrored_name`). Raises `SkeletonError` unless the pairing swaps parents with parents (a mirrored pose
+        must be a pose of the same skeleton)."""
+        index = {n: j for j, n in enumerate(self.joint_names)}
+        perm = tuple(index[mirrored_name(n, index)] for n in self.joint_names)
+        for j, m in enumerate(perm):
+            p, q = self.parents[j], self.parents[m]
+            if perm[m] != j or (p >= 0) != (q >= 0) or (p >= 0 and perm[p] != q):
+                raise SkeletonError(f"skeleton {self.name!r}: no left/right mirror pairs {self.joint_names[j]!r} "
+                                    f"with {self.joint_names[m]!r} (their parents do not pair up)")
+        return perm
+
     # ------------------------------------------------------------------ geometry
     @property
     def rest_bone_lengths(self) -> np.ndarray:
@@ -196,6 +209,32 @@ class Skeleton:
         with np.errstate(over="ignore"):  # beyond float32: inf, refused as non-finite
             offsets = offsets.astype(np.float32)
         return cls(d["name"], d["joint_names"], d["parents"], offsets, parts)
+
+
+_SIDES = (("Left", "Right"), ("left", "right"), ("_L", "_R"), (".L", ".R"), ("L_", "R_"))
+
+
+def mirrored_name(name: str, names: Mapping[str, Any] | Sequence[str]) -> str:
+    """The name of the joint (or label) on the other side, if ``names`` holds it, else ``name`` itself: the first
+    of ``Left``/``Right``, ``left``/``right``, ``_L``/``_R``, ``.L``/``.R``, ``L_``/``R_`` that it holds, then a
+    leading ``l``/``r`` (CMU's ``lhip``)."""
+    for a, b in _SIDES:
+        for x, y in ((a, b), (b, a)):
+            if x in name and name.replace(x, y) in names:
+                return name.replace(x, y)
+    if name[:1] in ("l", "r") and ("r" if name[0] == "l" else "l") + name[1:] in names:
+        return ("r" if name[0] == "l" else "l") + name[1:]
+    return name
+
+
+def side_swapped(name: str) -> str:
+    """``name`` with its first side word swapped (``walk-turn-left`` -> ``walk-turn-right``), whether or not
+    such a name exists; ``name`` itself when it has none (`mirrored_name` looks up the result)."""
+    for a, b in _SIDES:
+        for x, y in ((a, b), (b, a)):
+            if x in name:
+                return name.replace(x, y)
+    return name
 
 
 def topological_order(parents: Sequence[int]) -> list[int]:

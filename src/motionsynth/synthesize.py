@@ -11,12 +11,17 @@ the last frames of the one before and on every given frame that falls inside it 
 60-second clip comes out as one continuous motion. A window's last few frames (``margin``) are redone by the next
 window rather than conditioning it, and a clip whose ends are to be synthesised is padded so that they do not
 fall on a window's edge (see `Synthesizer.seams`). Given entries come back unchanged.
+
+A `Motion` at another frame rate than the model's (a 120 Hz CMU file, a 30 Hz BVH for a 60 fps model) is
+synthesised at the model's rate and, by default (``rate="input"``), comes back at its own rate with its own frame
+count and frame numbering: masks and frame arguments count the input's frames (see `Synthesizer.complete`).
+``rate="model"`` returns the model-rate result instead. Arrays carry no rate and are taken at the model's.
 """
 
 from __future__ import annotations
 
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
@@ -38,6 +43,8 @@ from motionsynth.skeleton import Skeleton
 _CHECKPOINTS = Path(__file__).resolve().parent / "checkpoints"
 SHIPPED = {"cmu": _CHECKPOINTS / "cmu", "bandai": _CHECKPOINTS / "bandai"}
 DEFAULT = "cmu"
+#: The values of ``rate=``: results at the input motion's frame rate and numbering, or at the model's.
+RATES = ("input", "model")
 
 
 class Cancelled(Exception):
@@ -67,6 +74,9 @@ class Synthesizer:
     # Synthesised joints moved along their bones to the bones' lengths (measured on the request's given frames,
     # else the skeleton's): the decoder predicts joints independently and lets bones stretch.
     keep_bones: bool = True
+    # The decoder's modulation per (action, style) label pair (see `Condition`): it depends on the weights and
+    # labels only, so every window of every request with those labels reuses it.
+    _conditions: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     # ------------------------------------------------------------------ facts
     @property
@@ -90,7 +100,14 @@ class Synthesizer:
     def check_motion(self, motion: Motion | np.ndarray) -> None:
         """Raise `SynthesisError` unless the motion is on the model's skeleton (a Motion) or has its shape (an
         array); the message names both skeletons."""
-        self._positions(motion)
+        self._positions(motion, resample=False)
+
+    def check_rate(self, rate: str) -> str:
+        """``rate`` if it is one of `RATES`, else a `SynthesisError` naming them."""
+        if not isinstance(rate, str) or rate not in RATES:
+            raise SynthesisError(f"rate={rate!r}: expected 'input' (results at the input motion's frame rate and "
+                                 f"frame numbers) or 'model' (results at the model's {self.fps:g} fps)")
+        return rate
 
     def check_labels(self, action: str | None = None, style: str | None = None) -> None:
         """Raise `SynthesisError` (listing the known names) unless the labels are known or None."""
@@ -105,27 +122,52 @@ class Synthesizer:
     def complete(self, motion: Motion | np.ndarray, mask: np.ndarray | str | MaskSpec,
                  action: str | None = None, style: str | None = None, samples: int = 1, seed: int | None = None,
                  temperature: float = 1.0, progress: Callable[[int, int], None] | None = None,
-                 cancel: threading.Event | None = None) -> list[Motion]:
+                 cancel: threading.Event | None = None, rate: str = "input") -> list[Motion]:
         """Fill the missing entries of a motion.
 
         Args:
-            motion: a `Motion` on the model's skeleton (resampled to the model's rate if needed) or a (T, J, 3)
-                array in metres at the model's rate. Missing entries are never read (they may be NaN).
-            mask: (T, J) or (T,) array, True = given, or a mask spec such as ``"inbetween:10:30"``.
+            motion: a `Motion` on the model's skeleton, at any frame rate, or a (T, J, 3) array in metres at the
+                model's rate. Missing entries are never read (an array's may be NaN).
+            mask: (T, J) or (T,) array, True = given, or a mask spec such as ``"inbetween:10:30"``; both count
+                the frames of the timeline ``rate`` names (for a spec, ``random`` terms draw at that length).
             action, style: label names (see ``.actions`` / ``.styles``); None = unconditioned.
             samples: number of alternatives K.
             seed: makes the samples reproducible.
             temperature: scale of the prior's noise (0 = the prior's mean).
-            progress: called as ``progress(windows_done, windows_total)``.
+            progress: called as ``progress(windows_done, windows_total)``; windows are the model's, at its rate.
             cancel: an event; when set, the call stops between windows and raises `Cancelled`.
+            rate: for a `Motion` at another rate than the model's (nothing changes for one at the model's rate
+                or for an array):
+
+                - ``"input"`` (default): the mask is at the motion's own frames; it is mapped to the model's
+                  frames (a model frame is given where the input frame nearest in time is given, and strictly
+                  nearest: a model frame half-way between a given and a missing input frame is missing; its
+                  value is interpolated in time between the two input frames around it, or taken from the
+                  nearest one where the other is missing), synthesis runs at the model's rate, and each sample
+                  is resampled back onto the input's timeline (linear interpolation in time between model frames;
+                  input frames past the model's last frame hold it), then the input's given entries are copied
+                  back bit for bit. Samples have the input's frame count and frame rate, and ``extras["mask"]``
+                  is the mask at the input's frames.
+                - ``"model"``: the motion is resampled to the model's rate first (`Motion.resample`: every k-th
+                  frame for an integer ratio), a mask spec is built at that length, a mask array at the input's
+                  frames is mapped by nearest frame, and the samples stay at the model's rate with its frame
+                  count (what `complete` did before ``rate`` existed).
         Returns:
-            K motions of the input's length at the model's frame rate, given entries equal to the input's.
+            K motions of the input's length at the returned rate (see ``rate``), given entries equal to the input's.
+            Samples of a motion read from BVH carry its layout (``extras["bvh_hierarchy"]``, at either rate), so
+            that `formats.bvh.write_bvh` writes them on the input's own skeleton; their bones that no given
+            frame measures take the file's lengths.
+        Raises:
+            SynthesisError: a motion on another skeleton, labels the checkpoint does not know, a bad ``samples``,
+                ``seed`` or ``rate``; `MaskError` for a mask that does not fit.
         """
-        positions, source_labels = self._positions(motion)
+        self.check_rate(rate)
+        positions, source_labels = self._positions(motion, resample=rate == "model")
         T = positions.shape[0]
+        retime = _Retime.between(motion, self.fps) if rate == "input" and isinstance(motion, Motion) else None
         if isinstance(mask, (str, MaskSpec)):
             mask = parse_mask(mask, T, self.skeleton, rng=seed)
-        elif isinstance(motion, Motion) and motion.num_frames != T:
+        elif retime is None and isinstance(motion, Motion) and motion.num_frames != T:
             mask = self._resample_mask(mask, motion, T)
         mask = validate_mask(mask, T, self.skeleton.num_joints)
         if not 1 <= int(samples) <= 1000:
@@ -137,21 +179,38 @@ class Synthesizer:
         if not np.isfinite(np.where(given, positions, 0.0)).all():
             t = int(np.argwhere(~np.isfinite(np.where(given, positions, 0.0)))[0, 0])
             raise SynthesisError(f"given entries hold NaN or infinite values (first at frame {t})")
-        out = self._windowed(positions, mask, self._label(action, "action"), self._label(style, "style"),
-                             int(samples), seed, temperature, progress, cancel)
+        act, sty = self._label(action, "action"), self._label(style, "style")
+        hierarchy = _bvh_hierarchy(motion)
+        # Bones no given frame measures take the input file's rest lengths (its OFFSETs, what a BVH of the sample
+        # is written with), else the model skeleton's.
+        rest = motion.skeleton.rest_bone_lengths if hierarchy is not None else None
+        if retime is None:
+            out = self._windowed(positions, mask, act, sty, int(samples), seed, temperature, progress, cancel,
+                                 rest=rest)
+            fps = self.fps
+        else:
+            model_positions, model_mask = retime.to_model(positions, mask)
+            out = self._windowed(model_positions, model_mask, act, sty, int(samples), seed, temperature, progress,
+                                 cancel, rest=rest)
+            out = np.where(mask[None, ..., None], positions[None], retime.to_input(out)).astype(np.float32)
+            out = self._rehold_partial_frames(out, positions, mask, rest)
+            fps = motion.fps
         labels = {k: v for k, v in source_labels.items() if k not in ("action", "style")}
         if action:
             labels["action"] = action
         if style:
             labels["style"] = style
-        return [Motion(o, self.skeleton, self.fps, labels=dict(labels), source=None, format="motionsynth",
-                       extras={"mask": mask.copy(), "sample": k, "seed": seed}) for k, o in enumerate(out)]
+        extras = {"bvh_hierarchy": hierarchy} if hierarchy is not None else {}  # BVH out on the input's skeleton
+        return [Motion(o, self.skeleton, fps, labels=dict(labels), source=None, format="motionsynth",
+                       extras={"mask": mask.copy(), "sample": k, "seed": seed, **extras}) for k, o in enumerate(out)]
 
     # ------------------------------------------------------------------ thin forms
+    # Frame arguments (``frames``, ``start``, ``gap``, ``every``, ...) count the frames of the timeline that
+    # ``rate`` (a keyword passed on to `complete`) names: the input motion's own by default, else the model's.
     def predict(self, motion: Motion | np.ndarray, frames: int, samples: int = 1, seed: int | None = None,
                 backward: bool = False, **kw) -> list[Motion]:
         """Continue a clip by ``frames`` frames (or precede it, with ``backward=True``)."""
-        positions, _ = self._positions(motion)
+        positions, _ = self._positions(motion, resample=self._resamples(kw))
         T = positions.shape[0]
         if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 1:
             raise SynthesisError(f"frames={frames!r}: the number of frames to predict must be a whole number >= 1")
@@ -160,12 +219,16 @@ class Synthesizer:
         mask = np.zeros(full.shape[:2], bool)
         given = slice(frames, None) if backward else slice(0, T)
         mask[given] = True
+        if isinstance(motion, Motion):  # keeps its rate (the model's, when resampled), labels and BVH layout
+            hierarchy = _bvh_hierarchy(motion)
+            full = Motion(full, motion.skeleton, self.fps if self._resamples(kw) else motion.fps,
+                          labels=dict(motion.labels), extras={"bvh_hierarchy": hierarchy} if hierarchy else {})
         return self.complete(full, mask, samples=samples, seed=seed, **kw)
 
     def inbetween(self, motion: Motion | np.ndarray, start: int, gap: int, samples: int = 1,
                   seed: int | None = None, **kw) -> list[Motion]:
         """Re-synthesise frames ``start .. start+gap-1`` of a clip from the frames around them."""
-        positions, _ = self._positions(motion)
+        positions, _ = self._positions(motion, resample=self._resamples(kw))
         mask = np.ones(positions.shape[:2], bool)
         if not (0 < start and start + gap <= positions.shape[0] and gap > 0):
             raise SynthesisError(f"gap {start}..{start + gap - 1} must lie inside the clip of {positions.shape[0]} "
@@ -178,7 +241,7 @@ class Synthesizer:
         """Keep only key frames (every k-th, or the frames listed) and synthesise the rest."""
         from motionsynth.masks import keyframe_mask
 
-        positions, _ = self._positions(motion)
+        positions, _ = self._positions(motion, resample=self._resamples(kw))
         mask = keyframe_mask(positions.shape[0], self.skeleton.num_joints, every=every, frames=frames)
         return self.complete(motion, mask, samples=samples, seed=seed, **kw)
 
@@ -187,7 +250,7 @@ class Synthesizer:
         """Re-synthesise body parts or joints (names such as ``"left_arm"``) over a frame range (default all)."""
         from motionsynth.masks import joints_mask
 
-        positions, _ = self._positions(motion)
+        positions, _ = self._positions(motion, resample=self._resamples(kw))
         idx = sorted({j for name in joints for j in (self.skeleton.part(name) if isinstance(name, str) else [name])})
         mask = joints_mask(positions.shape[0], self.skeleton.num_joints, idx, frames)
         return self.complete(motion, mask, samples=samples, seed=seed, **kw)
@@ -270,7 +333,13 @@ class Synthesizer:
         return self._keep_bones(decoded, positions, mask)
 
     # ------------------------------------------------------------------ internals
-    def _positions(self, motion: Motion | np.ndarray) -> tuple[np.ndarray, dict[str, str]]:
+    def _resamples(self, kw: dict) -> bool:
+        """Whether a thin form's ``**kw`` asks for results at the model's rate (frame arguments at its frames)."""
+        return self.check_rate(kw.get("rate", "input")) == "model"
+
+    def _positions(self, motion: Motion | np.ndarray, resample: bool = True) -> tuple[np.ndarray, dict[str, str]]:
+        """A motion's positions (resampled to the model's rate if ``resample``) and labels, after checking its
+        skeleton (or an array's shape)."""
         if isinstance(motion, Motion):
             if not motion.skeleton.same_structure(self.skeleton):
                 raise SynthesisError(
@@ -280,7 +349,7 @@ class Synthesizer:
                     f"({motion.skeleton.num_joints} joints); use a checkpoint trained on that skeleton")
             if motion.num_frames < 1:
                 raise SynthesisError(f"motion{' from ' + motion.source if motion.source else ''} has no frames")
-            if abs(motion.fps - self.fps) > 1e-6:
+            if resample and abs(motion.fps - self.fps) > 1e-6:
                 motion = motion.resample(self.fps)
             return motion.positions, dict(motion.labels)
         arr = np.asarray(motion, dtype=np.float32)
@@ -343,23 +412,38 @@ class Synthesizer:
             starts.append(s)
         return lead, trail, starts
 
-    def seams(self, mask: np.ndarray | int) -> np.ndarray:
+    def seams(self, mask: np.ndarray | int, fps: float | None = None) -> np.ndarray:
         """Frames of a request (``(T, J)`` mask, or T for generation) where a new window's synthesis takes over:
         frame ``b`` is the first that window i (i >= 1) changes, frame ``b - 1`` comes from window i - 1 (or from
         the given frames it was conditioned on), and frames ``b .. b + margin - 1`` cross-fade from the one to
-        the other. Empty for requests that fit one window."""
+        the other (``margin`` model frames). Empty for requests that fit one window.
+
+        ``fps``: the frame rate of the request's frames, for a motion at another rate completed with
+        ``rate="input"`` (default: the model's). The mask (or T) then counts the input's frames, it is mapped to
+        the model's frames as `complete` maps it, and the seams are returned as input frame numbers: the first
+        input frame that window i's frames reach through the resampling back (it lies between the model frames
+        ``b - 1`` and ``b``, or on ``b``)."""
         if isinstance(mask, (int, np.integer)):
             mask = np.zeros((int(mask), self.skeleton.num_joints), bool)
-        lead, _, starts = self._plan(np.asarray(mask, bool))
-        T = np.asarray(mask).shape[0]
+        mask = np.asarray(mask, bool)
+        retime = None
+        if fps is not None and abs(float(fps) - self.fps) > 1e-6:
+            retime = _Retime(mask.shape[0], float(fps), self.fps)
+            mask = retime.mask_to_model(mask)
+        lead, _, starts = self._plan(mask)
+        T = mask.shape[0]
         # Window i + 1 changes nothing before window i's margin (it may start earlier than s + W - C - M: the
         # last window is placed to end with the clip).
         b = np.array([s + self.window - self.margin_frames - lead for s in starts[:-1]], dtype=np.int64)
-        return b[(b > 0) & (b < T)]
+        b = b[(b > 0) & (b < T)]
+        if retime is not None:
+            b = retime.first_input_frame_after(b - 1)
+        return b
 
     @torch.no_grad()
     def _windowed(self, positions: np.ndarray, mask: np.ndarray, action: int, style: int, K: int,
-                  seed: int | None, temperature: float, progress, cancel) -> np.ndarray:
+                  seed: int | None, temperature: float, progress, cancel, rest: np.ndarray | None = None
+                  ) -> np.ndarray:
         W, T, J, M = self.window, positions.shape[0], self.skeleton.num_joints, self.margin_frames
         lead, trail, starts = self._plan(mask)
         T_pad = lead + T + trail
@@ -379,7 +463,11 @@ class Synthesizer:
             if cancel is not None and cancel.is_set():
                 raise Cancelled("synthesis cancelled")
             win_pos, win_mask = out[:, s:s + W], done[:, s:s + W].copy()
-            series, base, model_mask = self.representation.encode(win_pos, win_mask)
+            if K > 1 and not drafted[s:s + W].any():  # nothing synthesised in it yet: the K rows are one
+                series, base, model_mask = (np.repeat(a, K, axis=0) for a in
+                                            self.representation.encode(win_pos[:1], win_mask[:1]))
+            else:
+                series, base, model_mask = self.representation.encode(win_pos, win_mask)
             eps_shape = (K, self.model.cfg.latent_channels, W // 8)
             noise = torch.randn(eps_shape, generator=gen)
             prior = self._bank_prior(win_mask, K, action, style, gen)
@@ -403,18 +491,38 @@ class Synthesizer:
                 progress(i + 1, len(starts))
         out = out[:, lead:lead + T]
         return self._keep_bones(np.where(mask[None, ..., None], positions[None], out).astype(np.float32),
-                                positions, mask)
+                                positions, mask, rest)
 
-    def _keep_bones(self, samples: np.ndarray, positions: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    def _keep_bones(self, samples: np.ndarray, positions: np.ndarray, mask: np.ndarray,
+                    rest: np.ndarray | None = None) -> np.ndarray:
         """(K, T, J, 3) samples of one (T, J, 3) request, or (B, K, T, J, 3) of B (B, T, J, 3) requests, with
-        their bones held (see ``keep_bones``); given entries kept."""
+        their bones held (see ``keep_bones``); given entries kept. ``rest``: the (J,) lengths of bones that no
+        given frame measures (default the skeleton's)."""
         if not self.keep_bones:
             return samples
-        parents, rest = self.skeleton.parents, self.skeleton.rest_bone_lengths
+        parents = self.skeleton.parents
+        rest = self.skeleton.rest_bone_lengths if rest is None else rest
         if positions.ndim == 3:
             return hold_bone_lengths(samples, mask, parents, bone_lengths_of(positions, mask, parents, rest))
         lengths = np.stack([bone_lengths_of(p, m, parents, rest) for p, m in zip(positions, mask)])  # (B, J)
         return hold_bone_lengths(samples, mask[:, None], parents, lengths)
+
+    def _rehold_partial_frames(self, samples: np.ndarray, positions: np.ndarray, mask: np.ndarray,
+                               rest: np.ndarray | None) -> np.ndarray:
+        """Bones held again (see ``keep_bones``) on the input frames of a resampled request that are partly
+        given: there the given joints are the input's own while their synthesised neighbours are interpolated
+        between model frames that may not have seen them (at 120 Hz, a joint given on an odd frame only), so
+        the bones between the two can be far from their length. Wholly given or wholly synthesised frames are
+        left as the resampling made them."""
+        rows = np.flatnonzero(mask.any(axis=1) & ~mask.all(axis=1))
+        if not self.keep_bones or not len(rows):
+            return samples
+        parents = self.skeleton.parents
+        lengths = bone_lengths_of(positions, mask, parents, self.skeleton.rest_bone_lengths if rest is None else rest)
+        samples = samples.copy()
+        # contiguous: hold_bone_lengths works on a reshaped view of its copy, and `a[:, rows]` need not be C-ordered
+        samples[:, rows] = hold_bone_lengths(np.ascontiguousarray(samples[:, rows]), mask[rows], parents, lengths)
+        return samples
 
     def _bank_prior(self, known: np.ndarray, K: int, action: int, style: int,
                     generator: torch.Generator) -> tuple[torch.Tensor, torch.Tensor] | None:
@@ -433,9 +541,95 @@ class Synthesizer:
     def _sample(self, series, mask, action, style, noise, temperature, base, prior=None) -> np.ndarray:
         """One window for K samples: the prior path with explicit noise; (K, C, W) numpy."""
         dev = self.device
+        condition = None
+        if len(action) and bool((action == action[0]).all() and (style == style[0]).all()):
+            key = (int(action[0]), int(style[0]), series.shape[-1])
+            if key not in self._conditions:
+                with torch.no_grad():
+                    self._conditions[key] = self.model.decoder.condition(action[:1], style[:1], 1, series.shape[-1], dev)
+            condition = self._conditions[key]
         out = self.model.sample(series.to(dev), mask.to(dev), action, style, temperature=temperature,
-                                base=base.to(dev), noise=noise, prior=prior)
+                                base=base.to(dev), noise=noise, prior=prior, condition=condition)
         return out.cpu().numpy()
+
+
+def _bvh_hierarchy(motion: Motion | np.ndarray):
+    """The BVH layout a motion was read with (``extras["bvh_hierarchy"]``), if it is one of its skeleton's joints;
+    samples carry it so that `formats.bvh.write_bvh` writes them on the input's own skeleton."""
+    if not isinstance(motion, Motion):
+        return None
+    from motionsynth.formats.bvh import BVHHierarchy
+
+    h = motion.extras.get("bvh_hierarchy")
+    return h if isinstance(h, BVHHierarchy) and h.joint_names == motion.skeleton.joint_names else None
+
+
+class _Retime:
+    """The maps between a motion's own timeline (``T_in`` frames at ``fps_in``) and the model's (``T_model``
+    frames at ``fps_model``, as many as `Motion.resample` gives), used by ``complete(rate="input")``.
+
+    Model frame i lies at input-frame time ``u = i * fps_in / fps_model`` and is interpolated from the input
+    frames ``floor(u)`` and ``floor(u) + 1`` (an integer ratio hits one frame exactly: 120 -> 60 Hz takes every
+    2nd); input frame j lies at model-frame time ``v = j * fps_model / fps_in`` and is interpolated back from the
+    model frames around it, holding the last model frame where the input runs past it.
+    """
+
+    EPS = 1e-9
+
+    def __init__(self, num_frames: int, fps_in: float, fps_model: float):
+        self.T_in, self.fps_in, self.fps_model = int(num_frames), float(fps_in), float(fps_model)
+        self.T_model = int(np.floor((self.T_in - 1) * self.fps_model / self.fps_in + self.EPS)) + 1
+        self.down = self._weights(np.arange(self.T_model) * self.fps_in / self.fps_model, self.T_in)
+        self.up = self._weights(np.arange(self.T_in) * self.fps_model / self.fps_in, self.T_model)
+
+    @classmethod
+    def between(cls, motion: Motion, fps_model: float) -> "_Retime | None":
+        """The maps for a motion at another rate than ``fps_model``; None at that rate."""
+        if abs(motion.fps - fps_model) <= 1e-6:
+            return None
+        return cls(motion.num_frames, motion.fps, fps_model)
+
+    @classmethod
+    def _weights(cls, u: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(lo, hi, w): the frames around fractional frame numbers ``u`` of an ``n``-frame series and the weight
+        of ``hi`` (0 where ``u`` is a whole frame or lies past the last one)."""
+        lo = np.minimum(np.floor(u + cls.EPS).astype(np.int64), n - 1)
+        hi = np.minimum(lo + 1, n - 1)
+        w = np.clip(u - lo, 0.0, 1.0)
+        w[(w < cls.EPS) | (hi == lo)] = 0.0
+        return lo, hi, w
+
+    def mask_to_model(self, mask: np.ndarray) -> np.ndarray:
+        """(T_in, J) -> (T_model, J): given where the strictly nearest input frame is given (a tie between a
+        given and a missing frame is missing)."""
+        lo, hi, w = self.down
+        w = w[:, None]
+        return np.where(w < 0.5, mask[lo], np.where(w > 0.5, mask[hi], mask[lo] & mask[hi]))
+
+    def to_model(self, positions: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The request on the model's frames: (T_model, J, 3) positions (zero where missing) and mask. A given
+        model entry is the interpolation of the input frames around it where both are given, else the value of
+        the nearest (given) one; missing input entries are never read."""
+        lo, hi, w = self.down
+        model_mask = self.mask_to_model(mask)
+        a, b = np.where(mask[lo, :, None], positions[lo], 0.0), np.where(mask[hi, :, None], positions[hi], 0.0)
+        both = (mask[lo] & mask[hi])[..., None]
+        wa = w[:, None, None]
+        nearest = np.where((w > 0.5)[:, None, None], b, a)
+        out = np.where(both, (1.0 - wa) * a + wa * b, nearest)
+        return np.where(model_mask[..., None], out, 0.0).astype(np.float32), model_mask
+
+    def to_input(self, samples: np.ndarray) -> np.ndarray:
+        """(K, T_model, J, 3) -> (K, T_in, J, 3), linear in time between model frames."""
+        lo, hi, w = self.up
+        wa = w[None, :, None, None].astype(np.float32)
+        return (1.0 - wa) * samples[:, lo] + wa * samples[:, hi]
+
+    def first_input_frame_after(self, model_frames: np.ndarray) -> np.ndarray:
+        """For model frames f: the first input frame whose value depends on a model frame after f (its time is
+        past f's)."""
+        f = np.asarray(model_frames, np.float64)
+        return (np.floor(f * self.fps_in / self.fps_model + self.EPS) + 1).astype(np.int64)
 
 
 def load(checkpoint: str | Path | None = None, device: str | torch.device = "cpu") -> Synthesizer:

@@ -13,7 +13,7 @@ import copy
 import json
 import os
 import time
-from contextlib import nullcontext
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -162,7 +162,7 @@ class Trainer:
     def next_batch(self) -> dict[str, Any]:
         """This rank's slice of the next global batch (same stream on every rank)."""
         tc, B = self.cfg.train, self.cfg.train.batch_size
-        positions, labels = self.data.train.sample(B, self.rng, rotate=tc.rotate)
+        positions, labels = self.data.train.sample(B, self.rng, rotate=tc.rotate, mirror=tc.mirror)
         mask, _tasks = self.masks.sample_batch(B, self.cfg.model.window, self.data.train.skeleton)
         drop = self.rng.random(B) < tc.label_dropout
         z_shape = (B, self.cfg.model.latent_channels, self.cfg.model.window // 8)
@@ -214,7 +214,8 @@ class Trainer:
         self.model.train()
         # bf16 on CPUs too: AMX / AVX-512 bf16 units run its matrix products several times faster than float32
         autocast = torch.autocast(self.device.type, dtype=torch.bfloat16) if tc.bf16 else nullcontext()
-        with autocast:
+        # The generator's loss reads the critics but never trains them: their weights' gradients are not built
+        with autocast, frozen(self.critic_modules):
             out = self.model_ddp(batch["series"], batch["mask"], batch["action"], batch["style"],
                                  two_branch=tc.two_branch, noise=batch["noise"], base=batch["base"])
             total, logs = L.objective(out, batch, tc, self.appearance_space, self.critics, self.share)
@@ -285,6 +286,20 @@ class Trainer:
             opt.load_state_dict(sd)
         torch.set_rng_state(tensors["rng.torch"])
         self.noise.set_state(tensors["rng.noise"])
+
+
+@contextmanager
+def frozen(modules: list[torch.nn.Module]):
+    """Within the block the modules' parameters do not require gradients (graphs built there leave them out);
+    restored afterwards."""
+    params = [p for m in modules for p in m.parameters() if p.requires_grad]
+    for p in params:
+        p.requires_grad_(False)
+    try:
+        yield
+    finally:
+        for p in params:
+            p.requires_grad_(True)
 
 
 def _encode(representation: Representation, positions: np.ndarray, mask: np.ndarray, device: torch.device,

@@ -1,9 +1,11 @@
-"""``motionsynth serve``: arguments, and that it serves the synthesizer `motionsynth.synthesize.load` returns."""
+"""``motionsynth serve``: arguments, and that it serves every model `motionsynth.synthesize.load` can load."""
 
 from __future__ import annotations
 
+import shutil
 import sys
 import types
+from pathlib import Path
 
 import pytest
 
@@ -17,24 +19,39 @@ def test_serve_defaults_to_loopback_port_8000():
     assert (args.host, args.port, args.checkpoint) == ("0.0.0.0", 9001, "m.st")
 
 
-def test_serve_loads_the_checkpoint_and_runs_uvicorn(monkeypatch, tmp_path, capsys):
+def test_serve_offers_every_shipped_model_and_the_checkpoint_loading_each_on_first_use(monkeypatch, tmp_path,
+                                                                                       capsys):
     loaded, ran = [], {}
 
     class StandIn:  # TEST DOUBLE for the synthesizer; only its presence in the app is checked
         actions, styles, skeleton, fps = ("walk",), (), None, 30.0
 
+    checkpoints = Path(__file__).resolve().parents[2] / "src/motionsynth/checkpoints"
+    if not (checkpoints / "bandai/checkpoint.json").is_file():
+        pytest.skip("the shipped checkpoints are not installed")
     fake = types.ModuleType("motionsynth.synthesize")
     fake.load = lambda checkpoint=None: loaded.append(checkpoint) or StandIn()
+    fake.SHIPPED = {"bandai": checkpoints / "bandai", "cmu": checkpoints / "cmu"}
+    fake.DEFAULT = "cmu"
     monkeypatch.setitem(sys.modules, "motionsynth.synthesize", fake)
     import uvicorn
 
     monkeypatch.setattr(uvicorn, "run", lambda app, host, port, **kw: ran.update(app=app, host=host, port=port))
-    code = main(["serve", "--port", "8123", "--checkpoint", "model.safetensors", "--data-root", str(tmp_path),
+    run = tmp_path / "my_run"
+    shutil.copytree(checkpoints / "bandai", run)
+    code = main(["serve", "--port", "8123", "--checkpoint", str(run), "--data-root", str(tmp_path),
                  "--max-samples", "4"])
-    assert code == 0 and loaded == ["model.safetensors"]
+    assert code == 0 and loaded == []  # nothing is loaded before a job needs it
     assert (ran["host"], ran["port"]) == ("127.0.0.1", 8123)
-    assert ran["app"].state.limits.max_samples == 4 and ran["app"].state.jobs.synthesizer.fps == 30.0
-    assert "http://127.0.0.1:8123/" in capsys.readouterr().err
+    models = ran["app"].state.models
+    assert list(models.entries) == ["my_run", "cmu", "bandai"]  # the checkpoint first, then the default
+    assert ran["app"].state.limits.max_samples == 4 and models.get("cmu").get().fps == 30.0
+    assert loaded == ["cmu"]
+    err = capsys.readouterr().err
+    assert "http://127.0.0.1:8123/" in err and "my_run, cmu, bandai" in err
+
+    assert main(["serve", "--checkpoint", str(tmp_path / "nope")]) == 2  # a typo fails at start, in one line
+    assert "does not exist" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("argv, words", [(["--port", "0"], "--port"), (["--max-samples", "0"], "positive")])
@@ -46,6 +63,7 @@ def test_serve_refuses_bad_arguments_in_one_line(argv, words, capsys):
 def test_serve_warns_when_listening_beyond_this_machine(monkeypatch, capsys):
     fake = types.ModuleType("motionsynth.synthesize")
     fake.load = lambda checkpoint=None: None
+    fake.SHIPPED = {}
     monkeypatch.setitem(sys.modules, "motionsynth.synthesize", fake)
     import uvicorn
 

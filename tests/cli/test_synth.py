@@ -5,6 +5,7 @@ eye on the demo page, here only that they are written and are what they claim to
 """
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -41,25 +42,35 @@ def test_list_actions(capsys):
 
 
 def test_complete_a_cmu_file(capsys, tmp_path, data_root):
-    code, out, err = run(capsys, "complete", data_root / CMU_WALK, "--mask", "inbetween:8:20", "--frames", "1:41",
+    """A 120 Hz CMU file: --frames and the mask count its own frames, the samples come back at 120 fps (the model
+    works at 60; tests/test_frame_rate.py has --model-rate)."""
+    code, out, err = run(capsys, "complete", data_root / CMU_WALK, "--mask", "inbetween:16:40", "--frames", "2:82",
                          "--samples", "2", "--seed", "3", "--out", tmp_path, "--bvh", "--size", "64", "--quiet")
     assert code == 0, err
-    assert "40 frames at 60 fps (resampled from 120 fps)" in out and "action walking" in out
-    source = load(data_root / CMU_WALK).resample(60)[1:41]
+    assert "80 frames at 120 fps;" in out and "action walking" in out
+    assert "input 120 fps, model 60 fps: samples resampled back to 120 fps (use --model-rate to keep 60)" in out
+    assert "synthesised 2 samples of 80 frames at 120 fps" in out
+    source = load(data_root / CMU_WALK)[2:82]
     for k in (1, 2):
         sample = load(tmp_path / f"sample_{k}.npz")
         mask = sample.extras["mask"]
-        assert sample.num_frames == 40 and sample.fps == 60.0 and sample.labels == {"action": "walking"}
-        assert mask[:8].all() and not mask[8:28].any() and mask[28:].all()
+        assert sample.num_frames == 80 and sample.fps == 120.0 and sample.labels == {"action": "walking"}
+        assert mask[:16].all() and not mask[16:56].any() and mask[56:].all()
         assert np.array_equal(sample.positions[mask], source.positions[mask])
         info = json.loads(str(np.load(tmp_path / f"sample_{k}.npz")["synthesis"]))
-        assert info["sample"] == k and info["mask"] == "inbetween:8:20" and info["seed"] == 3
+        assert info["sample"] == k and info["mask"] == "inbetween:16:40" and info["seed"] == 3
+        assert (info["rate"], info["input_fps"], info["model_fps"]) == ("input", 120.0, 60.0)
         # BVH fits rotations to a rigid skeleton (median bone lengths): the given frames, real mocap, come back
         # within millimetres; synthesised frames differ by as much as the model stretched their bones.
         bvh = load(tmp_path / f"sample_{k}.bvh")
         error = np.linalg.norm(bvh.positions - sample.positions, axis=-1)
-        assert bvh.num_frames == 40 and error[mask].max() < 5e-3 and error.mean() < 1e-2  # metres
-    # Input + 2 samples side by side; 40 frames at 60 fps play as 20 GIF frames at 30 fps.
+        assert bvh.num_frames == 80 and bvh.fps == 120.0
+        assert error[mask].max() < 5e-3 and error.mean() < 1e-2  # metres
+        # ... and says how far: the residual printed is the largest distance, on the model's skeleton cmu38
+        printed = re.search(rf"sample_{k}\.bvh: on skeleton cmu38; BVH fit residual max (\d+\.\d+) mm", out)
+        assert printed and float(printed[1]) == pytest.approx(error.max() * 1e3, abs=2e-3)
+        assert bvh.skeleton.name == "cmu38" and bvh.labels == {"action": "walking"}
+    # Input + 2 samples side by side; 80 frames at 120 fps play as 20 GIF frames at 30 fps.
     assert gif_frames(tmp_path / "samples.gif") == 20
     with Image.open(tmp_path / "samples.gif") as im:
         assert im.size[0] == 3 * 64
@@ -142,13 +153,18 @@ def test_demo_writes_a_page(capsys, tmp_path, data_root, use_data):
     assert "http" not in html and "<script" not in html and "<link" not in html  # no external resources
     for name in ("prediction", "limb_repair", "generation"):
         assert f"src='{name}.gif'" in html
-        assert gif_frames(out / f"{name}.gif") == 15  # 0.5 s at 60 fps = 30 frames -> 15 at 30 fps
+        assert gif_frames(out / f"{name}.gif") == 15  # 0.5 s at 60 (or 120) fps -> 15 frames at 30 fps
         with Image.open(out / f"{name}.gif") as im:
             assert im.size[0] == 3 * 64  # input / reference, then 2 samples
-    assert "<code>predict:10</code>" in html and "frames 0-9 given, 10-29 to synthesise" in html
-    assert "<code>joints:left_arm,right_leg</code>" in html and "missing over all 30 frames" in html
+    # Real CMU clips are completed at their own 120 Hz (the samples come back at it); generated inputs are at 60.
+    T = 60 if use_data else 30
+    assert f"<code>predict:{T // 3}</code>" in html
+    assert f"frames 0-{T // 3 - 1} given, {T // 3}-{T - 1} to synthesise" in html
+    assert "<code>joints:left_arm,right_leg</code>" in html and f"missing over all {T} frames" in html
+    assert f"{T} frames, 0.50 s at {2 * T} fps" in html
     assert "ms for all samples" in html
     if use_data:
         assert "cmu_mocap/test/walking/walking_1.txt, frames" in html and "No data root" not in html
+        assert "at 120 fps" in html and "30 frames, 0.50 s at 60 fps" in html  # generation: at the model's rate
     else:
         assert "generated by the model from the label walking" in html and "No data root" in html

@@ -11,7 +11,7 @@ from scipy.spatial.transform import Rotation
 
 from motionsynth.formats import FormatError, read_cmu_expmap
 from motionsynth.formats.bandai import labels as bandai_labels
-from motionsynth.formats.bvh import BVHHierarchy, _kabsch, _swing, read_bvh, write_bvh
+from motionsynth.formats.bvh import BVHFitWarning, BVHHierarchy, _kabsch, _swing, read_bvh, write_bvh
 from motionsynth.motion import Motion
 from motionsynth.skeleton import BODY_PARTS, Skeleton
 
@@ -367,7 +367,8 @@ def test_writer_fits_noisy_positions_with_median_bones(tmp_path, bandai):
     rng = np.random.default_rng(0)
     noisy = bandai.with_positions(bandai.positions + rng.normal(0, 0.003, bandai.positions.shape))
     noisy.extras = {}
-    back = read_bvh(write_bvh(noisy, tmp_path / "noisy.bvh"))
+    with pytest.warns(BVHFitWarning, match="bones differ from the file's rest bones"):  # said, never hidden
+        back = read_bvh(write_bvh(noisy, tmp_path / "noisy.bvh"))
     assert back.bone_length_drift() < 1e-5  # a BVH skeleton is rigid
     err = np.linalg.norm(back.positions - bandai.positions, axis=-1)
     assert np.median(err) < 0.01 and err.max() < 0.05  # 3 mm noise per coordinate

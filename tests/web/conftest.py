@@ -9,7 +9,11 @@ real server uses `motionsynth.synthesize.load(checkpoint)`.
 
 from __future__ import annotations
 
+import shutil
+import socket
 import threading
+import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +25,10 @@ from motionsynth.motion import Motion
 
 BANDAI_CLIP = "bandai_namco_2/data/dataset-2_walk_normal_007.bvh"
 CMU_CLIP = "cmu_mocap/test/walking/walking_1.txt"
+CHROMIUM = shutil.which("chromium")
+# Chromium without a GPU draws WebGL with SwiftShader, which it only enables when asked.
+CHROMIUM_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist",
+                 "--no-sandbox", "--disable-dev-shm-usage"]
 
 
 class LinearInterpolationSynthesizer:
@@ -111,3 +119,45 @@ def failing_double():
 
 def repo_root() -> Path:
     return Path(__file__).resolve().parents[2]
+
+
+# ---------------------------------------------------------------------------------------------- browser tests
+@contextmanager
+def running_server(app):
+    """uvicorn on 127.0.0.1 and a free port, in a thread; yields the base URL."""
+    import uvicorn
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
+    thread = threading.Thread(target=server.run, daemon=True)
+    thread.start()
+    deadline = time.monotonic() + 20
+    while not server.started:
+        if time.monotonic() > deadline or not thread.is_alive():
+            raise RuntimeError("uvicorn did not start within 20 s")
+        time.sleep(0.05)
+    try:
+        yield f"http://127.0.0.1:{port}"
+    finally:
+        server.should_exit = True
+        thread.join(timeout=15)
+
+
+@pytest.fixture
+def live_server():
+    """``with live_server(app) as url:`` serves ``app`` with uvicorn for a browser test."""
+    return running_server
+
+
+@pytest.fixture(scope="module")
+def browser():
+    """Headless Debian chromium driven by Playwright (skips when either is missing)."""
+    if CHROMIUM is None:
+        pytest.skip("Debian's chromium is not installed (apt-get install -y chromium)")
+    sync_api = pytest.importorskip("playwright.sync_api")
+    with sync_api.sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True, timeout=60_000)
+        yield b
+        b.close()

@@ -19,6 +19,7 @@ from fastapi.testclient import TestClient
 
 from motionsynth import formats
 from motionsynth.masks import parse_mask
+from motionsynth.motion import Motion
 from motionsynth.skeleton import BODY_PARTS
 from motionsynth.web import Limits, create_app
 
@@ -348,12 +349,16 @@ def test_bandai_bvh_round_trip_through_a_job(data_root, double, tmp_path):
 
         r = client.get(f"/api/motions/{status['samples'][1]['id']}/download?format=bvh")
         assert r.status_code == 200
-        assert re.search(r'attachment; filename="[\w.-]+\.bvh"', r.headers["content-disposition"])
+        # <clip>_<task>_<seed>_sample<k>
+        assert 'attachment; filename="dataset-2_walk_normal_007_inbetween_7_sample2.bvh"' in \
+            r.headers["content-disposition"]
         (tmp_path / "sample.bvh").write_bytes(r.content)
         back = formats.load(tmp_path / "sample.bvh")
         assert back.positions.shape == source.positions.shape and back.fps == pytest.approx(source.fps)
-        # Positions fitted to rotations: within a few millimetres of what was synthesised.
-        assert np.abs(back.positions - samples[1]).max() < 0.01
+        # On the upload's own hierarchy (joint_Root, six channels a joint): within a millimetre of the sample.
+        assert r.content.decode().splitlines()[1] == "ROOT joint_Root"
+        assert np.abs(back.positions - samples[1]).max() < 1e-3
+        assert list(client.app_state.workdir.iterdir()) == []  # no labels file left beside the download
 
 
 def test_cmu_text_upload_with_an_explicit_mask_downloads_as_npz(data_root, double, tmp_path):
@@ -463,3 +468,166 @@ def test_files_stay_in_the_servers_temp_folder_which_is_removed_at_shutdown(tmp_
         assert list(workdir.iterdir()) == []
     assert not workdir.exists()
     assert list(system_tmp.iterdir()) == [] and list(cwd.iterdir()) == []
+
+
+# ---------------------------------------------------------------------------------------------- several models
+def _real_registry():
+    """The default server's models (every shipped checkpoint), skipping when they cannot be loaded here."""
+    from motionsynth.web.models import shipped_models
+
+    try:
+        registry = shipped_models()
+    except Exception as e:  # noqa: BLE001 - no torch, no shipped checkpoints: nothing to test
+        pytest.skip(f"the shipped models cannot be listed ({type(e).__name__}: {e})")
+    if registry.get("cmu") is None or registry.get("bandai") is None or \
+            any(e.error for e in registry.entries.values()):
+        pytest.skip("the shipped cmu and bandai checkpoints are not all installed")
+    return registry
+
+
+def test_a_default_server_offers_every_shipped_model_and_loads_each_on_first_use(data_root):
+    registry = _real_registry()
+    with serve(models=registry, data_root=data_root) as client:
+        info = client.get("/api/info").json()
+        models = {m["name"]: m for m in info["models"]}
+        assert list(models)[:2] == ["cmu", "bandai"] and models["cmu"]["default"]
+        assert (models["cmu"]["skeleton"], models["cmu"]["joints"], models["cmu"]["fps"]) == ("cmu38", 38, 60.0)
+        assert (models["bandai"]["skeleton"], models["bandai"]["fps"]) == ("bandai21", 30.0)
+        assert "walk" in models["bandai"]["actions"] and "normal" in models["bandai"]["styles"]
+        assert models["bandai"]["commercial_use"] is False
+        assert not any(m["loaded"] for m in models.values())  # listing reads the records, not the weights
+        assert info["synthesizer"]["skeleton"] == "cmu38"  # the default model, as before
+
+        bandai = client.post("/api/demos/open", json={"demo_id": BANDAI_CLIP}).json()
+        cmu = client.post("/api/demos/open", json={"demo_id": CMU_CLIP}).json()
+        assert bandai["models"] == ["bandai"] and bandai["model_message"] is None
+        assert cmu["models"] == ["cmu"]
+        assert frames_of(client, bandai["id"])["models"] == ["bandai"]
+
+        # A Bandai clip goes to the bandai model without being told; its labels are bandai's.
+        r = client.post("/api/jobs", json={"motion_id": bandai["id"], "mask": "inbetween:20:40", "samples": 2,
+                                           "seed": 3, "action": "walk", "style": "normal", "temperature": 0.5})
+        assert r.status_code == 202, r.text
+        status = wait_for(client, r.json()["id"], timeout=120)
+        assert status["state"] == "done", status
+        assert (status["model"], status["temperature"], status["seed"]) == ("bandai", 0.5, 3)
+        sample = status["samples"][0]
+        assert (sample["frames"], sample["fps"], sample["models"]) == (bandai["frames"], bandai["fps"], ["bandai"])
+        loaded = {m["name"]: m["loaded"] for m in client.get("/api/info").json()["models"]}
+        assert loaded == {"cmu": False, "bandai": True}  # only what was used
+
+        # The labels follow the model: a CMU action is unknown to bandai, and the other way round.
+        assert_error(client.post("/api/jobs", json={"motion_id": bandai["id"], "mask": "predict:20",
+                                                    "action": "walking"}), 422, "action", "walk")
+        assert_error(client.post("/api/jobs", json={"motion_id": cmu["id"], "mask": "predict:20",
+                                                    "action": "walk"}), 422, "action", "walking")
+        # A model that does not take the clip is refused before anything is queued.
+        before = len(client.get("/api/jobs").json())
+        detail = assert_error(client.post("/api/jobs", json={"motion_id": bandai["id"], "mask": "predict:20",
+                                                             "model": "cmu"}), 422, "model", "cmu38")
+        assert "bandai21" in detail
+        assert_error(client.post("/api/jobs", json={"motion_id": bandai["id"], "mask": "predict:20",
+                                                    "model": "nope"}), 422, "model", "cmu, bandai")
+        assert_error(client.post("/api/jobs", json={"motion_id": bandai["id"], "mask": "predict:20",
+                                                    "temperature": 9}), 422, "temperature")
+        assert len(client.get("/api/jobs").json()) == before
+
+        # Generation names its model; without one it is the default's.
+        r = client.post("/api/jobs", json={"model": "bandai", "action": "run", "style": "elderly", "frames": 40})
+        status = wait_for(client, r.json()["id"], timeout=120)
+        assert status["state"] == "done" and status["model"] == "bandai"
+        assert status["samples"][0]["skeleton"] == "bandai21"
+
+
+def test_a_clip_no_model_takes_is_refused_before_queueing_naming_the_skeletons_they_want():
+    registry = _real_registry()
+    with serve(models=registry) as client:
+        info = upload(client, "walk.bvh", _GOOD.encode()).json()  # a 10-joint skeleton of its own
+        assert info["models"] == []
+        for words in ("cmu38", "38 joints", "bandai21", "21 joints", "--checkpoint"):
+            assert words in info["model_message"], (words, info["model_message"])
+        detail = assert_error(client.post("/api/jobs", json={"motion_id": info["id"], "mask": "predict:10"}),
+                              422, "model", "cmu38", "bandai21")
+        assert "no model" in detail
+        assert client.get("/api/jobs").json() == []
+        assert not any(m["loaded"] for m in client.get("/api/info").json()["models"])
+
+
+def test_models_are_loaded_once_on_first_use_and_a_broken_one_does_not_stop_the_others(double, tmp_path):
+    from motionsynth.web.models import ModelEntry, ModelRegistry
+
+    class Checking(type(double)):  # TEST DOUBLE that refuses other skeletons, as the real model does
+        def check_motion(self, motion):
+            from motionsynth.errors import SynthesisError
+
+            if not motion.skeleton.same_structure(self.skeleton):
+                raise SynthesisError(f"this checkpoint wants skeleton {self.skeleton.name!r}")
+
+    loads = []
+
+    def loader():
+        loads.append(1)
+        return Checking()
+
+    def broken():
+        raise FileNotFoundError("model.safetensors is missing")
+
+    registry = ModelRegistry([ModelEntry("broken", loader=broken), ModelEntry("lazy", loader=loader)])
+    with serve(models=registry) as client:
+        assert loads == []
+        skeleton = Checking().skeleton
+        rest = np.repeat(skeleton.rest_positions()[None], 20, axis=0).astype(np.float32)
+        formats.save(Motion(rest, skeleton, 30.0), tmp_path / "rest.npz")
+        info = upload(client, "rest.npz", (tmp_path / "rest.npz").read_bytes()).json()
+        # Deciding the fit loaded the record-less models (the broken one reports why it is out).
+        assert info["models"] == ["lazy"] and loads == [1]
+        models = {m["name"]: m for m in client.get("/api/info").json()["models"]}
+        assert models["broken"]["available"] is False and "missing" in models["broken"]["error"]
+        for _ in range(2):
+            status = wait_for(client, client.post("/api/jobs", json={"motion_id": info["id"],
+                                                                     "mask": "predict:5"}).json()["id"])
+            assert status["state"] == "done" and status["model"] == "lazy"
+        assert loads == [1]
+        assert_error(client.post("/api/jobs", json={"motion_id": info["id"], "mask": "predict:5",
+                                                    "model": "broken"}), 503, "model", "missing")
+        # A double without a temperature keyword: the default is fine, another value is refused.
+        assert client.post("/api/jobs", json={"motion_id": info["id"], "mask": "predict:5",
+                                              "temperature": 1.0}).status_code == 202
+        assert_error(client.post("/api/jobs", json={"motion_id": info["id"], "mask": "predict:5",
+                                                    "temperature": 0.3}), 422, "temperature")
+
+
+def test_shipped_models_put_a_checkpoint_first_and_refuse_a_bad_path(tmp_path):
+    from motionsynth.errors import CheckpointError
+    from motionsynth.web.models import shipped_models
+
+    calls = []
+    shipped = {"cmu": REPO / "src/motionsynth/checkpoints/cmu", "bandai": REPO / "src/motionsynth/checkpoints/bandai"}
+    if not all((p / "checkpoint.json").is_file() for p in shipped.values()):
+        pytest.skip("the shipped checkpoints are not installed")
+    load = lambda name: calls.append(name) or object()  # noqa: E731 - TEST DOUBLE loader
+    registry = shipped_models(None, load=load, shipped=shipped)
+    assert list(registry.entries) == ["cmu", "bandai"] and calls == []
+    registry = shipped_models("bandai", load=load, shipped=shipped)
+    assert list(registry.entries) == ["bandai", "cmu"]
+    run = tmp_path / "my_run"
+    shutil.copytree(shipped["bandai"], run / "step-0000100")
+    (run / "latest").write_text("step-0000100\n")
+    registry = shipped_models(str(run), load=load, shipped=shipped)
+    assert list(registry.entries) == ["my_run", "cmu", "bandai"]
+    assert registry.default.meta.skeleton.name == "bandai21" and calls == []
+    registry.default.get()
+    assert calls == [str(run)]
+    with pytest.raises(CheckpointError):
+        shipped_models(str(tmp_path / "nope"), load=load, shipped=shipped)
+
+
+def test_openapi_documents_the_model_and_temperature_fields():
+    with serve() as client:
+        schemas = client.get("/openapi.json").json()["components"]["schemas"]
+    request = schemas["JobRequest"]["properties"]
+    assert "model" in request and "GET /api/info" in request["model"]["description"]
+    assert "temperature" in request
+    assert "models" in schemas["MotionInfo"]["properties"] and "model_message" in schemas["MotionInfo"]["properties"]
+    assert "ModelInfo" in schemas and "skeleton" in schemas["ModelInfo"]["properties"]
+    assert "models" in schemas["ServerInfo"]["properties"]

@@ -12,10 +12,6 @@ from __future__ import annotations
 import io
 import os
 import shutil
-import socket
-import threading
-import time
-from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -25,50 +21,14 @@ from motionsynth import formats
 from motionsynth.motion import Motion
 from motionsynth.web import create_app
 
-CHROMIUM = shutil.which("chromium")
+CHROMIUM = shutil.which("chromium")  # (the browser fixture, in conftest.py, launches it)
 pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed "
                                                          "(apt-get install -y chromium)")
 BANDAI_CLIP = "bandai_namco_2/data/dataset-2_walk_normal_007.bvh"
 CMU_CLIP = "cmu_mocap/test/walking/walking_1.txt"
-# Chromium without a GPU draws WebGL with SwiftShader, which it only enables when asked.
-CHROMIUM_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist",
-                 "--no-sandbox", "--disable-dev-shm-usage"]
 # Timeline geometry (web/frontend/src/timeline.js): ruler 24 px, then rows of 17 px with 3 px gaps.
 ROW0_Y = 24 + 3 + 17 / 2
 LABEL_W = 112
-
-
-@contextmanager
-def running_server(app):
-    """uvicorn on 127.0.0.1 and a free port, in a thread; yields the base URL."""
-    import uvicorn
-
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    deadline = time.monotonic() + 20
-    while not server.started:
-        if time.monotonic() > deadline or not thread.is_alive():
-            raise RuntimeError("uvicorn did not start within 20 s")
-        time.sleep(0.05)
-    try:
-        yield f"http://127.0.0.1:{port}"
-    finally:
-        server.should_exit = True
-        thread.join(timeout=15)
-
-
-@pytest.fixture(scope="module")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True, timeout=60_000)
-        yield b
-        b.close()
 
 
 def _image(png: bytes) -> np.ndarray:
@@ -177,15 +137,15 @@ def _check_download(path: Path, data_root: Path, clip: str) -> None:
     back = formats.load(path)
     source = formats.load(data_root / clip)
     assert path.suffix == ".bvh"
-    # A model may work at its own frame rate (CMU's 120 fps clip comes back at 60): the same span of time.
-    assert abs(back.duration - source.duration) <= 1.01 / back.fps, (back, source)
+    # The sample is at the clip's own frame rate, with its frame count (the model works at its own rate inside).
+    assert back.fps == source.fps and back.num_frames == source.num_frames, (back, source)
     assert back.num_joints == source.num_joints and np.isfinite(back.positions).all()
 
 
-def test_editor_workflow_with_a_test_double(browser, data_root, double, tmp_path):
+def test_editor_workflow_with_a_test_double(browser, live_server, data_root, double, tmp_path):
     # The synthesizer here is the TEST DOUBLE of tests/web/conftest.py (linear interpolation plus a wobble).
     app = create_app(double, data_root=data_root)
-    with running_server(app) as url:  # (the real-model test below overwrites the screenshot when it runs)
+    with live_server(app) as url:  # (the real-model test below overwrites the screenshot when it runs)
         path, summary = drive_editor(browser, url, BANDAI_CLIP, tmp_path,
                                      screenshot=os.environ.get("MOTIONSYNTH_EDITOR_SCREENSHOT"))
     _check_download(path, data_root, BANDAI_CLIP)
@@ -193,7 +153,7 @@ def test_editor_workflow_with_a_test_double(browser, data_root, double, tmp_path
     assert not app.state.workdir.exists()  # uvicorn's shutdown removed the server's temporary folder
 
 
-def test_editor_workflow_with_the_real_model(browser, data_root, tmp_path):
+def test_editor_workflow_with_the_real_model(browser, live_server, data_root, tmp_path):
     try:
         from motionsynth.synthesize import load
 
@@ -205,17 +165,17 @@ def test_editor_workflow_with_the_real_model(browser, data_root, tmp_path):
     if clip is None:
         pytest.skip(f"no demo clip has the model's skeleton {synthesizer.skeleton.name!r}")
     app = create_app(synthesizer, data_root=data_root)
-    with running_server(app) as url:
+    with live_server(app) as url:
         path, _ = drive_editor(browser, url, clip, tmp_path, job_timeout_s=300,
                                screenshot=os.environ.get("MOTIONSYNTH_EDITOR_SCREENSHOT"))
     _check_download(path, data_root, clip)
 
 
-def test_editor_shows_a_clear_error_for_a_bad_upload(browser, double, tmp_path):
+def test_editor_shows_a_clear_error_for_a_bad_upload(browser, live_server, double, tmp_path):
     app = create_app(double)
     bad = tmp_path / "broken.bvh"
     bad.write_bytes(b"HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n")
-    with running_server(app) as url:
+    with live_server(app) as url:
         page = browser.new_page()
         try:
             page.goto(url + "/", timeout=60_000)

@@ -34,7 +34,9 @@ def register(subparsers) -> None:
         aliases=["convert"],
         help="write a motion file as BVH, .npz or JSON",
         description="Read any supported motion file and write it as BVH (joint rotations fitted to the "
-                    "positions, centimetres, Y up), motionsynth .npz, or JSON (positions for a browser viewer).",
+                    "positions; a BVH input keeps its own hierarchy, channels, unit and frame time, anything "
+                    "else is written in centimetres, Y up; the fit residual is printed), motionsynth .npz, or "
+                    "JSON (positions for a browser viewer).",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     e.add_argument("input", metavar="INPUT", help="motion file to read")
@@ -44,7 +46,8 @@ def register(subparsers) -> None:
     e.add_argument("--rotation-order", default=None, metavar="ORDER",
                    help="BVH: Euler order of the rotation channels, e.g. ZXY or XYZ (default: the input BVH's "
                         "per joint, else ZXY)")
-    e.add_argument("--unit", default="cm", choices=("cm", "m", "mm", "inch"), help="BVH: units of the file")
+    e.add_argument("--unit", default=None, choices=("cm", "m", "mm", "inch"),
+                   help="BVH: units of the file (default: the input BVH's, else cm)")
     _add_input_options(e)
     add_data_root(e)
     e.set_defaults(handler=_export)
@@ -212,8 +215,6 @@ def _print_summary(s: dict[str, Any], files: bool) -> None:
 def _export(args: argparse.Namespace) -> int:
     from motionsynth.formats import load
     from motionsynth.formats.arrays import write_json, write_npz
-    from motionsynth.formats.bvh import write_bvh
-
     src = _resolve(args.input, args.data_root)
     if src.is_dir():
         raise CLIError(f"{src} is a folder; export takes one motion file")
@@ -226,8 +227,10 @@ def _export(args: argparse.Namespace) -> int:
         raise CLIError("--rotation-order applies to --format bvh only")
     motion = load(src, format=args.input_format, **_reader_kwargs(args, src))
     if fmt == "bvh":
+        from motionsynth.cli.synth import write_bvh_printing
+
         try:
-            write_bvh(motion, out, rotation_order=args.rotation_order, unit=args.unit)
+            write_bvh_printing(motion, out, rotation_order=args.rotation_order, unit=args.unit)
         except ValueError as e:
             raise CLIError(str(e)) from None
     elif fmt == "npz":

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from motionsynth.cli import CLIError
+from motionsynth.cli import CLIError, require_extra
 
 _SUFFIXES = (".gif", ".mp4", ".png")
 
@@ -47,6 +47,7 @@ def _render(args: argparse.Namespace) -> int:
     if out.suffix.lower() not in _SUFFIXES:
         raise CLIError(f"--out {out}: unknown suffix {out.suffix or '(none)'!r}; use .gif or .mp4 (animation) "
                        "or .png (strip of poses)")
+    require_render_extra(out.suffix.lower().lstrip("."))
     from motionsynth.formats import load
     from motionsynth.masks import parse_mask
     from motionsynth import render
@@ -68,6 +69,15 @@ def _render(args: argparse.Namespace) -> int:
     print(f"wrote {result.path} ({result.frames} frames at {result.fps:g} fps from {motion.num_frames} frames "
           f"at {motion.fps:g} fps, {result.width}x{result.height} px{note})")
     return 0
+
+
+def require_render_extra(kind: str, otherwise: str | None = None) -> None:
+    """Import the modules of the render extra that drawing ``kind`` (gif, mp4, png or strip; none: nothing)
+    needs, or raise the one line that names the extra."""
+    if kind != "none":
+        require_extra("render", otherwise=otherwise)
+    if kind == "mp4":
+        require_extra("render", ("imageio", "imageio_ffmpeg"), otherwise=otherwise)
 
 
 def _cut(motion, start: int, frames: int | None, path: str):

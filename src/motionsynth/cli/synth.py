@@ -6,7 +6,8 @@
     motionsynth demo --out demo
 
 Every sample is written as ``sample_K.npz`` (positions, mask, labels, frame rate, skeleton; K from 1), with
-``--bvh`` also ``sample_K.bvh``, and drawn: an animation (GIF or MP4) with the input first (when there is one)
+``--bvh`` also ``sample_K.bvh``, at the input's frame rate and frame count (``--model-rate``: at the model's), and
+drawn: an animation (GIF or MP4) with the input first (when there is one)
 and each sample beside it, given joints grey and synthesised ones coloured, and a PNG strip of key poses with one
 row per motion (the paper's Figure 4).
 """
@@ -21,6 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from motionsynth.cli import CLIError, add_data_root
+from motionsynth.cli.render import require_render_extra
 
 if TYPE_CHECKING:
     import numpy as np
@@ -29,6 +31,9 @@ if TYPE_CHECKING:
     from motionsynth.synthesize import Synthesizer
 
 RENDER_CHOICES = ("gif", "mp4", "strip", "none")
+#: The task keys of motionsynth.demo.TASK_NAMES, in page order (listed here so that --help does not import the
+#: demo, and with it torch; tests/cli/test_light.py keeps the two equal).
+DEMO_TASKS = ("prediction", "inbetweening", "keyframes", "limb_repair", "recovery", "generation")
 
 
 # ---------------------------------------------------------------------------------------------- parsers
@@ -67,9 +72,11 @@ def register(subparsers) -> None:
         "complete", formatter_class=fmt,
         help="fill the missing part of a motion (predict, in-between, key frames, limbs, ...) with K samples",
         description="Complete a motion file with a trained model: every entry the mask leaves out is synthesised, "
-                    "every given entry comes back unchanged. The input is resampled to the model's frame rate "
-                    "first; --frames and the mask count frames at that rate, from 0. Long clips are synthesised "
-                    "window by window.")
+                    "every given entry comes back unchanged. The samples have the input's frame rate and frame "
+                    "count, and --frames, --extend and the mask count the input's frames, from 0; an input at "
+                    "another rate than the model's is synthesised at the model's rate and resampled back "
+                    "(--model-rate: the input is resampled to the model's rate first, the frame numbers count "
+                    "frames at that rate and the samples keep it). Long clips are synthesised window by window.")
     p.add_argument("input", nargs="?", help="motion file (.bvh, CMU/H3.6M exp-map .txt, .npz/.npy)")
     p.add_argument("--mask", default=None, metavar="SPEC",
                    help="what is given, e.g. predict:25 (first 25 frames; the clip is extended by --extend), "
@@ -78,7 +85,11 @@ def register(subparsers) -> None:
     p.add_argument("--extend", type=int, default=0, metavar="N",
                    help="append N frames to synthesise after the clip (prediction beyond its end)")
     p.add_argument("--frames", default=None, metavar="START:END",
-                   help="use only these frames of the input (at the model's rate; END excluded)")
+                   help="use only these frames of the input (END excluded; the input's frame numbers, with "
+                        "--model-rate the model's)")
+    p.add_argument("--model-rate", action="store_true",
+                   help="resample the input to the model's frame rate first and write the samples at that rate "
+                        "(without it they are written at the input's rate, with its frame numbers)")
     p.add_argument("--action", default=None, metavar="A",
                    help="action label (default: the input's own label, when the checkpoint knows it)")
     p.add_argument("--format", default=None, metavar="FMT", help="input format (default: detected)")
@@ -112,17 +123,11 @@ def register(subparsers) -> None:
     d.add_argument("--size", type=int, default=240, metavar="PX", help="pixel size of one animation panel")
     d.add_argument("--seconds", type=float, default=2.0, metavar="X", help="length of every example")
     d.add_argument("--tasks", default=None, metavar="T,T",
-                   help="only these tasks (default all): " + ", ".join(_demo_tasks()))
+                   help="only these tasks (default all): " + ", ".join(DEMO_TASKS))
     d.add_argument("--no-bandai", action="store_true", help="leave out the Bandai-Namco section")
     d.add_argument("--seed", type=seed_number, default=0, metavar="S", help="random seed")
     d.add_argument("--quiet", action="store_true", help="no progress output")
     d.set_defaults(handler=run_demo)
-
-
-def _demo_tasks() -> tuple[str, ...]:
-    from motionsynth.demo import TASK_NAMES
-
-    return TASK_NAMES
 
 
 # ---------------------------------------------------------------------------------------------- shared
@@ -143,6 +148,12 @@ def list_labels(synth: "Synthesizer", checkpoint: str | None) -> int:
     if licence:
         print(f"licence: {licence.get('name')} ({licence.get('terms')})")
     return 0
+
+
+def _require_drawing(args: argparse.Namespace) -> None:
+    """The render extra, when the samples are to be drawn: checked before the model is loaded."""
+    if not args.list_actions:
+        require_render_extra(args.render, otherwise="pass --render none")
 
 
 def _check_common(args: argparse.Namespace) -> Path:
@@ -189,7 +200,8 @@ def synthesize_with_bar(fn, quiet: bool, desc: str, *args, **kwargs):
 
 def write_samples(out_dir: Path, samples: list["Motion"], mask: "np.ndarray", bvh: bool,
                   extra: dict | None = None) -> list[Path]:
-    """``sample_K.npz`` (and ``.bvh``) for every sample; returns the written paths."""
+    """``sample_K.npz`` (and ``.bvh``, with ``sample_K.labels.json``) for every sample; returns the written paths.
+    Every BVH's fit residual is printed (a warning above 1 mm)."""
     from motionsynth.formats import save
 
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -199,8 +211,21 @@ def write_samples(out_dir: Path, samples: list["Motion"], mask: "np.ndarray", bv
         written.append(save(m, out_dir / f"sample_{k}.npz", mask=mask,
                             extra={"synthesis": json.dumps(info)}))
         if bvh:
-            written.append(save(m, out_dir / f"sample_{k}.bvh"))
+            written += write_bvh_printing(m, out_dir / f"sample_{k}.bvh")
     return written
+
+
+def write_bvh_printing(motion: "Motion", path: Path, **kw) -> list[Path]:
+    """Write a BVH file (on the input's own skeleton when the motion carries its BVH layout), print its fit
+    residual, and a warning when it is above 1 mm; returns the paths written (the file and its labels)."""
+    from motionsynth.formats.bvh import write_bvh_report
+
+    report = write_bvh_report(motion, path, **kw)
+    where = "the input's BVH skeleton" if report.layout == "hierarchy" else f"skeleton {motion.skeleton.name}"
+    print(f"{path.name}: on {where}; {report.summary()}")
+    if report.warning() is not None:
+        print(f"warning: {report.warning()}", file=sys.stderr)
+    return [report.path] + ([report.labels_path] if report.labels_path is not None else [])
 
 
 def draw_samples(out_dir: Path, samples: list["Motion"], mask: "np.ndarray", kind: str, size: int,
@@ -226,7 +251,7 @@ def draw_samples(out_dir: Path, samples: list["Motion"], mask: "np.ndarray", kin
     return written
 
 
-def _parse_range(text: str, num_frames: int) -> slice:
+def _parse_range(text: str, num_frames: int, fps: float) -> slice:
     start, sep, end = text.partition(":")
     if not sep:
         raise CLIError(f"--frames {text!r}: expected START:END, e.g. 0:120 (END excluded; either may be left out)")
@@ -237,12 +262,13 @@ def _parse_range(text: str, num_frames: int) -> slice:
         raise CLIError(f"--frames {text!r}: START and END must be whole frame numbers") from None
     if not 0 <= a < b <= num_frames:
         raise CLIError(f"--frames {text!r}: must satisfy 0 <= START < END <= {num_frames} (the clip has "
-                       f"{num_frames} frames at the model's rate)")
+                       f"{num_frames} frames at {fps:g} fps)")
     return slice(a, b)
 
 
 # ---------------------------------------------------------------------------------------------- complete
 def run_complete(args: argparse.Namespace) -> int:
+    _require_drawing(args)
     from motionsynth import synthesize
 
     synth = synthesize.load(args.checkpoint)
@@ -259,16 +285,22 @@ def run_complete(args: argparse.Namespace) -> int:
     motion = load(args.input, format=args.format)
     stored_mask = motion.extras.get("mask")
     synth.check_motion(motion)  # a motion on another skeleton is refused before anything else
-    note = ""
+    input_fps = motion.fps
+    rate = "model" if args.model_rate else "input"
+    note = rate_note = ""
     if abs(motion.fps - synth.fps) > 1e-6:
-        note = f" (resampled from {motion.fps:g} fps)"
-        if stored_mask is not None:
-            src = np.minimum(np.rint(np.arange(motion.resample(synth.fps).num_frames) * motion.fps / synth.fps)
-                             .astype(int), motion.num_frames - 1)
-            stored_mask = stored_mask[src]
-        motion = motion.resample(synth.fps)
+        rate_note = (f"input {input_fps:g} fps, model {synth.fps:g} fps: " +
+                     (f"samples kept at the model's {synth.fps:g} fps (--model-rate)" if args.model_rate else
+                      f"samples resampled back to {input_fps:g} fps (use --model-rate to keep {synth.fps:g})"))
+        if args.model_rate:  # frame numbers, mask and samples at the model's rate
+            note = f" (resampled from {motion.fps:g} fps)"
+            if stored_mask is not None:
+                src = np.minimum(np.rint(np.arange(motion.resample(synth.fps).num_frames) * motion.fps / synth.fps)
+                                 .astype(int), motion.num_frames - 1)
+                stored_mask = stored_mask[src]
+            motion = motion.resample(synth.fps)
     if args.frames:
-        cut = _parse_range(args.frames, motion.num_frames)
+        cut = _parse_range(args.frames, motion.num_frames, motion.fps)
         motion = motion[cut]
         stored_mask = stored_mask[cut] if stored_mask is not None else None
     if args.extend < 0:
@@ -298,15 +330,18 @@ def run_complete(args: argparse.Namespace) -> int:
     if style is None and motion.labels.get("style") in synth.styles:
         style = motion.labels["style"]
     synth.check_labels(action, style)
-    print(f"input {args.input}: {T} frames at {synth.fps:g} fps{note}; mask {spec or 'from the file'}: "
+    print(f"input {args.input}: {T} frames at {motion.fps:g} fps{note}; mask {spec or 'from the file'}: "
           f"{describe_mask(mask, synth.skeleton)}; action {action or '(none)'}"
           + (f", style {style}" if style else ""))
+    if rate_note:
+        print(rate_note)
     samples, seconds = synthesize_with_bar(synth.complete, args.quiet, "synthesising", motion, mask,
                                            action=action, style=style, samples=args.samples, seed=args.seed,
-                                           temperature=args.temperature)
+                                           temperature=args.temperature, rate=rate)
     written = write_samples(out_dir, samples, mask, args.bvh,
                             {"input": str(args.input), "mask": str(spec) if spec else None, "seed": args.seed,
-                             "action": action, "style": style, "checkpoint": args.checkpoint or "cmu"})
+                             "action": action, "style": style, "checkpoint": args.checkpoint or "cmu",
+                             "input_fps": input_fps, "model_fps": synth.fps, "rate": rate})
     caption = f"{Path(args.input).name}  {spec or 'stored mask'}  action {action or '-'}"
     written += draw_samples(out_dir, samples, mask, args.render, args.size, reference=motion,
                             reference_title="input (colour: original)", caption=caption, quiet=args.quiet)
@@ -316,6 +351,7 @@ def run_complete(args: argparse.Namespace) -> int:
 
 # ---------------------------------------------------------------------------------------------- generate
 def run_generate(args: argparse.Namespace) -> int:
+    _require_drawing(args)
     from motionsynth import synthesize
 
     synth = synthesize.load(args.checkpoint)
@@ -345,13 +381,14 @@ def run_generate(args: argparse.Namespace) -> int:
 
 def _report(samples: list["Motion"], seconds: float, written: list[Path]) -> None:
     m = samples[0]
-    print(f"synthesised {len(samples)} samples of {m.num_frames} frames in {seconds:.2f} s")
+    print(f"synthesised {len(samples)} samples of {m.num_frames} frames at {m.fps:g} fps in {seconds:.2f} s")
     for path in written:
         print(f"wrote {path}")
 
 
 # ---------------------------------------------------------------------------------------------- demo
 def run_demo(args: argparse.Namespace) -> int:
+    require_render_extra("gif")  # before torch and the model: the page is GIFs
     from motionsynth.demo import build_demo
     from motionsynth.paths import DataRootError, data_root
 
@@ -362,9 +399,9 @@ def run_demo(args: argparse.Namespace) -> int:
     tasks = None
     if args.tasks:
         tasks = [t.strip() for t in args.tasks.split(",") if t.strip()]
-        unknown = [t for t in tasks if t not in _demo_tasks()]
+        unknown = [t for t in tasks if t not in DEMO_TASKS]
         if unknown:
-            raise CLIError(f"--tasks: unknown {', '.join(unknown)}; known: {', '.join(_demo_tasks())}")
+            raise CLIError(f"--tasks: unknown {', '.join(unknown)}; known: {', '.join(DEMO_TASKS)}")
     root = None
     if not args.no_data:
         try:

@@ -83,9 +83,9 @@ def completion(checkpoint=None, data_root=None, max_windows: int | None = None, 
             notes.append(f"{name}: skipped ({synth})")
             continue
         names.append(f"{name}: {checkpoint_name(synth)}")
-        table, data[name], lines, pool_size = _dataset(synth, name, data_root, max_windows, samples, seed, ratios,
-                                                       batch, progress)
-        tables.append(table)
+        table, plausible, data[name], lines, pool_size = _dataset(synth, name, data_root, max_windows, samples, seed,
+                                                                  ratios, batch, progress)
+        tables += [table, plausible]
         windows_text += lines
         W = synth.window
         notes.append(f"{name}: nearest-neighbour pool = {pool_size} training windows (every {W // 2} frames) "
@@ -121,6 +121,8 @@ def _dataset(synth, name, data_root, max_windows, samples, seed, ratios, batch, 
     methods = ["interpolation", "nearest-neighbour", "mean offset", f"model (sample 1, seed {seed})",
                f"model (mean of {samples})"]
     res: dict[str, dict[str, float]] = {}
+    physical: dict[str, dict[str, float]] = {}
+    feet = foot_joints(synth.skeleton)
     for mname, mk in progress_bar(masks.items(), f"completion {name}", progress, total=len(masks)):
         preds = {methods[0]: baselines.linear_interpolation(x, mk),
                  methods[1]: np.concatenate([baselines.nearest_neighbour_shifted(x[i:i + 64], mk[i:i + 64], pool)
@@ -133,8 +135,46 @@ def _dataset(synth, name, data_root, max_windows, samples, seed, ratios, batch, 
             mean_k.append(out.mean(axis=1))
         preds[methods[3]], preds[methods[4]] = np.concatenate(first), np.concatenate(mean_k)
         res[mname] = {m: 1000 * metrics.missing_mpjpe(p, x, mk) for m, p in preds.items()}
+        sample = preds[methods[3]]
+        bones = bone_deviation_mm(sample, x, mk, synth.skeleton.parents)
+        physical[mname] = {"bone deviation median mm": bones[0], "bone deviation max mm": bones[1],
+                           "foot skating model m/s": metrics.foot_skating(sample, None, synth.fps, feet),
+                           "foot skating real m/s": metrics.foot_skating(x, None, synth.fps, feet),
+                           "foot skating interpolation m/s": metrics.foot_skating(preds[methods[0]], None,
+                                                                                  synth.fps, feet)}
     rows = [[k] + [v[m] for m in methods] for k, v in res.items()]
     rows.append(["MEAN over masks"] + [float(np.mean([v[m] for v in res.values()])) for m in methods])
     table = Table(f"completion [{name}]: MPJPE in mm on the missing entries only (lower = better); "
                   f"{len(x)} windows of {W} frames at {synth.fps:g} fps", ["mask"] + methods, rows, digits=1)
-    return table, {"windows": len(x), "pool_windows": len(pool), "masks": res}, lines, len(pool_src)
+    columns = list(next(iter(physical.values())))
+    plausible = Table(f"completion [{name}]: physical validity of the model's first sample (bones with a "
+                      f"synthesised end, against the real window's own bone lengths; foot skating = mean "
+                      f"horizontal speed of {', '.join(synth.skeleton.joint_names[f] for f in feet)} while on "
+                      "the ground, model and real windows alike)", ["mask"] + columns,
+                      [[k] + [v[c] for c in columns] for k, v in physical.items()], digits=3)
+    return (table, plausible, {"windows": len(x), "pool_windows": len(pool), "masks": res, "physical": physical},
+            lines, len(pool_src))
+
+
+def foot_joints(skeleton) -> list[int]:
+    """The joints that touch the ground: in each leg, its end (toe) and the end's parent (foot or ankle)."""
+    out = []
+    for leg in ("left_leg", "right_leg"):
+        joints = skeleton.part(leg)
+        ends = [j for j in joints if not any(c in joints for c in skeleton.children(j))]
+        out += [j for e in ends for j in (skeleton.parents[e], e)]
+    return sorted(set(out))
+
+
+def bone_deviation_mm(samples: np.ndarray, truth: np.ndarray, mask: np.ndarray, parents) -> tuple[float, float]:
+    """(median, max) over frames and bones with a synthesised end of ``| ||x_j - x_p|| - L |``, mm, where L is
+    the bone's median length in the real window ``truth``; (B, T, J, 3) positions, (B, T, J) mask."""
+    parents = np.asarray(parents)
+    bones = np.flatnonzero(parents >= 0)
+    length = lambda x: np.linalg.norm(x[..., bones, :] - x[..., parents[bones], :], axis=-1)  # (B, T, bones)
+    true = np.median(length(truth), axis=1, keepdims=True)
+    free = ~(mask[..., bones] & mask[..., parents[bones]])
+    if not free.any():
+        return 0.0, 0.0
+    err = np.abs(length(samples) - true)[free]
+    return 1000 * float(np.median(err)), 1000 * float(err.max())

@@ -154,7 +154,8 @@ def load_directory(path: str | Path, format: str | None = None, progress: bool =
 
     Files with a motion suffix (:data:`MOTION_SUFFIXES`) that fail to read are skipped with the reason; every
     other file is skipped as "not a motion file", except the JSON label files that sit beside BVH clips
-    (they are read with the clip). Nothing is dropped silently.
+    (``clip.json``, Bandai-Namco's, and ``clip.labels.json``, the writer's: they are read with the clip).
+    Nothing is dropped silently.
 
     Args:
         path: the folder.
@@ -173,6 +174,8 @@ def load_directory(path: str | Path, format: str | None = None, progress: bool =
             candidates.append(f)
         elif f.suffix.lower() == ".json" and f.with_suffix(".bvh").is_file():
             continue  # a clip's label file: formats.bandai.labels reads it
+        elif f.name.lower().endswith(".labels.json") and f.with_name(f.name[:-len(".labels.json")] + ".bvh").is_file():
+            continue  # the labels write_bvh keeps beside a BVH file: read_bvh reads them
         else:
             report.skipped.append((f, f"not a motion file ({f.suffix or 'no suffix'}; readable are "
                                       f"{', '.join(MOTION_SUFFIXES)})"))

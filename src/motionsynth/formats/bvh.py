@@ -18,7 +18,11 @@ Conventions, as BVH means them:
   rigid. ``keep_static_root=True`` keeps it; the hierarchy keeps it either way for the writer.
 
 The canonical :class:`~motionsynth.motion.Motion` is in metres, right-handed, Y up; the reader converts units
-(``unit``) and Z-up files (``up="z"``), and the writer writes Y-up files in centimetres by default.
+(``unit``) and Z-up files (``up="z"``). The writer reproduces the file a motion was read from (its hierarchy,
+OFFSETs, channels, unit, up axis and frame time; `Synthesizer.complete` hands it on to its samples), and writes
+anything else Y up in centimetres on the motion's skeleton. It reports how far the file's forward kinematics
+lands from the positions (:func:`write_bvh_report`) and warns above 1 mm. Labels, which BVH has no place for,
+go to ``<name>.labels.json`` beside the file; the reader reads them back.
 """
 
 from __future__ import annotations
@@ -107,9 +111,10 @@ def read_bvh(path: str | Path, labels: Mapping[str, str] | None = None, unit: st
 
     Args:
         path: the ``.bvh`` file (LF or CRLF line ends, any indentation).
-        labels: labels to attach; by default they come from a Bandai-Namco JSON beside the file
-            (``{"content": i, "style": k}`` indexing ``../cfg/content_label.txt`` / ``style_label.txt``), else
-            from a file name ``dataset-2_{content}_{style}_{id}.bvh``, else none.
+        labels: labels to attach; by default they come from ``<name>.labels.json`` beside the file (what
+            :func:`write_bvh` writes: ``{"action": "walk", "style": "elderly"}``), else from a Bandai-Namco JSON
+            beside it (``{"content": i, "style": k}`` indexing ``../cfg/content_label.txt`` /
+            ``style_label.txt``), else from a file name ``dataset-2_{content}_{style}_{id}.bvh``, else none.
         unit: ``"auto"`` (by the figure's size: a frame's bounding box under 10 units across is metres, under
             700 centimetres, else millimetres; inches are not guessed), ``"m"``, ``"cm"``, ``"mm"``, ``"inch"``,
             or metres per file unit as a number.
@@ -157,7 +162,9 @@ def read_bvh(path: str | Path, labels: Mapping[str, str] | None = None, unit: st
     hierarchy = BVHHierarchy(tuple(joints), tuple(include), float(scale), up, fixed, frame_time)
     fps = _fps_from_frame_time(frame_time)
     if labels is None:
-        labels = bandai.labels(path)
+        labels = read_labels_file(path)
+        if labels is None:
+            labels = bandai.labels(path)
     return Motion(positions, skeleton, fps, labels=dict(labels), source=str(path), format="bvh",
                   extras={"bvh_hierarchy": hierarchy})
 
@@ -460,9 +467,53 @@ def _skeleton_from(joints: Sequence[BVHJoint], include: Sequence[int], world: np
         if p < 0 and joints[h].parent >= 0:  # new root: its rest position is where frame 0 puts it
             off = world[0, h]
         offsets.append(off * scale)
+    known = _known_skeleton(names, parents)
+    if known is not None:  # a skeleton motionsynth knows (written from a CMU motion, say): its name and parts
+        return Skeleton(known.name, names, parents, np.array(offsets, np.float32), known.parts)
     key = json.dumps([names, parents]).encode()
     name = bandai.SKELETON_NAME if tuple(names) == bandai.JOINTS else f"bvh-{hashlib.sha1(key).hexdigest()[:8]}"
     return Skeleton(name, names, parents, np.array(offsets, np.float32), derive_parts(names, parents))
+
+
+def _known_skeleton(names: Sequence[str], parents: Sequence[int]) -> Skeleton | None:
+    """The named skeleton of another reader (``cmu38``, ``h36m32``) with these joints and parents, if any."""
+    from motionsynth.formats.expmap import CMU_SKELETON
+    from motionsynth.formats.h36m import H36M_SKELETON
+
+    for sk in (CMU_SKELETON, H36M_SKELETON):
+        if tuple(names) == sk.joint_names and tuple(parents) == sk.parents:
+            return sk
+    return None
+
+
+#: The side file of labels that :func:`write_bvh` writes beside ``<name>.bvh`` and :func:`read_bvh` reads.
+LABELS_SUFFIX = ".labels.json"
+
+
+def labels_path(path: str | Path) -> Path:
+    """``walk.bvh`` -> ``walk.labels.json``: where the labels of a BVH file are kept (BVH has no place for them:
+    its grammar has no comments, and readers such as bvhio and Blender's refuse or skip unknown lines)."""
+    path = Path(path)
+    return path.with_name(path.stem + LABELS_SUFFIX)
+
+
+def read_labels_file(path: str | Path) -> dict[str, str] | None:
+    """The labels in ``<name>.labels.json`` beside a BVH file, None if there is none.
+
+    Raises:
+        FormatError: the side file is not a JSON object of strings.
+    """
+    side = labels_path(path)
+    if not side.is_file():
+        return None
+    try:
+        record = json.loads(side.read_text(encoding="utf-8"))
+    except (ValueError, OSError) as e:
+        raise FormatError(f"{side}: not a JSON object of labels ({e})") from None
+    if not isinstance(record, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in record.items()):
+        raise FormatError(f"{side}: expected a JSON object of label names to strings, e.g. "
+                          '{"action": "walk", "style": "elderly"}')
+    return dict(record)
 
 
 # ============================================================================================== writing
@@ -476,51 +527,140 @@ class _OutJoint:
     end_site: bool = False
     fixed: tuple[np.ndarray, np.ndarray] | None = None  # constant (position, rotation) of a static root
     free: bool = False  # its bone stretches or it is the root: its translation is written, not fitted
+    observed: bool = False  # its position channels carry where it is (else its rest offset)
+
+    @property
+    def has_position(self) -> bool:
+        return any(c.endswith("position") for c in self.channels)
+
+
+#: A written BVH whose forward kinematics lands further than this (metres) from the motion's positions is warned
+#: about (`BVHFitWarning`; the CLI prints a warning).
+RESIDUAL_WARN = 1e-3
+
+
+class BVHFitWarning(UserWarning):
+    """The BVH written does not reproduce the motion's positions to `RESIDUAL_WARN` (see `BVHWriteReport`)."""
+
+
+@dataclass(frozen=True)
+class BVHWriteReport:
+    """What :func:`write_bvh_report` wrote, and how far the file's forward kinematics lands from the positions.
+
+    Attributes:
+        path: the ``.bvh`` file.
+        labels_path: the ``<name>.labels.json`` written beside it (None: the motion has no labels).
+        layout: ``"hierarchy"`` (the layout the motion was read with, or the one given) or ``"skeleton"`` (one
+            JOINT per skeleton joint).
+        residual_max, residual_mean: largest and mean distance, metres, over every frame and skeleton joint,
+            between the joint positions a BVH reader computes from the file (its values as written, rounded)
+            and the motion's positions.
+        worst_joint, worst_frame: where the largest distance is.
+        bone_mismatch: largest difference, metres, between a bone's length in the motion and in the file's rest
+            pose (BVH bones are rigid: a motion whose bones stretch cannot be reproduced).
+    """
+
+    path: Path
+    labels_path: Path | None
+    layout: str
+    residual_max: float
+    residual_mean: float
+    worst_joint: str
+    worst_frame: int
+    bone_mismatch: float
+
+    @property
+    def ok(self) -> bool:
+        """Whether the file reproduces the positions to `RESIDUAL_WARN` (1 mm)."""
+        return self.residual_max <= RESIDUAL_WARN
+
+    def summary(self) -> str:
+        """One line: ``BVH fit residual max 0.012 mm (Hand_L, frame 40), mean 0.003 mm``."""
+        return (f"BVH fit residual max {self.residual_max * 1e3:.3f} mm ({self.worst_joint}, frame "
+                f"{self.worst_frame}), mean {self.residual_mean * 1e3:.3f} mm")
+
+    def warning(self) -> str | None:
+        """The warning to show when the residual is above 1 mm, else None."""
+        if self.ok:
+            return None
+        why = (f"bones differ from the file's rest bones by up to {self.bone_mismatch * 1e3:.1f} mm"
+               if self.bone_mismatch > 0.5 * RESIDUAL_WARN else
+               "joints that hang from one parent do not keep their rest arrangement")
+        return (f"{self.path}: the BVH lands up to {self.residual_max * 1e3:.1f} mm ({self.worst_joint}, frame "
+                f"{self.worst_frame}; mean {self.residual_mean * 1e3:.2f} mm) from the motion's positions: {why}")
 
 
 def write_bvh(motion: Motion, path: str | Path, rotation_order: str | None = None,
-              hierarchy: BVHHierarchy | None = None, unit: str | float = "cm",
-              translated_joints: Sequence[str] | None = None, precision: int = 6) -> Path:
-    """Write a motion as BVH, fitting a rotation to every joint so that forward kinematics reproduces the
-    positions.
+              hierarchy: BVHHierarchy | None = None, unit: str | float | None = None,
+              translated_joints: Sequence[str] | None = None, precision: int = 6, rigid: bool = False,
+              labels_file: bool = True) -> Path:
+    """Write a motion as BVH (see :func:`write_bvh_report`, which takes the same arguments); a `BVHFitWarning`
+    when the file does not reproduce the positions to 1 mm.
 
-    The rest pose takes its bone directions from the skeleton's offsets (or the hierarchy's) and its bone
-    lengths from the motion's median bone lengths. Each joint's rotation, in its parent's frame, is the one that
-    best turns its rest child bones onto the observed ones: a least-squares fit (Kabsch) over two or more child
-    bones; for one, the shortest swing onto it, twisted about it only as far as the joints beyond zero-length
-    children ask (none: no twist), so twist stays small and continuous. A joint whose children all have zero
-    length (CMU's ``hips`` above its ``*_dup`` joints) is fitted to the joints beyond them; those children then
-    rotate on their own. Euler angles are unwrapped over time.
+    Returns:
+        The path written.
+    """
+    report = write_bvh_report(motion, path, rotation_order, hierarchy, unit, translated_joints, precision, rigid,
+                              labels_file)
+    if report.warning() is not None:
+        warnings.warn(report.warning(), BVHFitWarning, stacklevel=2)
+    return report.path
+
+
+def write_bvh_report(motion: Motion, path: str | Path, rotation_order: str | None = None,
+                     hierarchy: BVHHierarchy | None = None, unit: str | float | None = None,
+                     translated_joints: Sequence[str] | None = None, precision: int = 6,
+                     rigid: bool = False, labels_file: bool = True) -> BVHWriteReport:
+    """Write a motion as BVH, fitting a rotation to every joint so that forward kinematics reproduces the
+    positions, and measure how well it does.
+
+    Layout: the hierarchy the motion was read with (``motion.extras["bvh_hierarchy"]``, which
+    `Synthesizer.complete` passes on to its samples) or the one given: every ROOT, JOINT and End Site of it
+    (joints the skeleton leaves out, such as Bandai-Namco's static ``joint_Root``, with their recorded channel
+    values), its names, order, OFFSETs, channels, rotation orders, unit, up axis and frame time (when the motion
+    is at the file's rate). Otherwise one JOINT per skeleton joint with three rotation channels (position channels
+    on the root and on ``translated_joints`` only), a zero End Site under every leaf, rest bones along the
+    skeleton's offsets with the motion's median bone lengths.
+
+    Each joint's rotation, in its parent's frame, is the one that best turns its rest child bones onto the
+    observed ones: a least-squares fit (Kabsch) over two or more child bones; for one, the shortest swing onto
+    it, twisted about it only as far as the joints beyond zero-length children ask (none: no twist), so twist
+    stays small and continuous. A joint whose children all have zero length (CMU's ``hips`` above its ``*_dup``
+    joints) is fitted to the joints beyond them; those children then rotate on their own. Euler angles are
+    unwrapped over time. Position channels carry where the joint is (in its parent's frame), so that a file whose
+    joints all have them (Bandai-Namco's) reproduces the positions exactly, whatever the rotations; with
+    ``rigid=True`` those below the root carry the rest offset instead (a rigid skeleton, as the Bandai-Namco files
+    themselves have it, the rotations alone carrying the motion), except on a joint whose bone stretches in the
+    motion (by more than half its length, or 5 cm) or that ``translated_joints`` names.
+
+    A skeleton is rigid where a BVH file is not: joints that hang from one parent (Bandai-Namco's hips and both
+    legs, its chest, neck and shoulders) keep their rest arrangement in the file but not necessarily in a
+    synthesised motion, whose bones `Synthesizer.keep_bones` holds to length only. Without position channels on
+    them the file then cannot reproduce the positions; the report says how far it lands.
+
+    The motion's labels go to ``<name>.labels.json`` beside the file (BVH has no place for them), which
+    :func:`read_bvh` reads back; a stale one is removed when the motion has none.
 
     Args:
         motion: the motion (metres, Y up).
         path: the ``.bvh`` file to write.
         rotation_order: Euler order of the rotation channels, e.g. ``"ZXY"`` (BVH's most common) or ``"XYZ"``;
             default the hierarchy's per joint, else ``"ZXY"``.
-        hierarchy: a layout to reproduce (joint names must match the skeleton); default the one the motion was
-            read with (``motion.extras["bvh_hierarchy"]``), if any, else one JOINT per skeleton joint with three
-            rotation channels (plus position channels on the root and on joints in ``translated_joints``).
-        unit: units of the file: ``"cm"`` (default), ``"m"``, ``"mm"``, ``"inch"`` or metres per unit.
-        translated_joints: non-root joints whose translation is written rather than fitted; default those whose
-            bone length varies by more than half its median (or 5 cm), i.e. that are not bones.
+        hierarchy: a layout to reproduce (joint names must match the skeleton); default the motion's, if any.
+        unit: units of the file: ``"cm"``, ``"m"``, ``"mm"``, ``"inch"`` or metres per unit; default the
+            hierarchy's, else centimetres.
+        translated_joints: non-root joints whose translation is written rather than fitted (position channels
+            are added to those that have none); default none: only the root, and in a hierarchy the joints that
+            have position channels, get them.
         precision: decimals of the written values.
+        rigid: position channels below the root carry the rest offsets (see above).
+        labels_file: write (or remove) ``<name>.labels.json``; False leaves the folder as it is but the file.
     Returns:
-        The path written.
+        A `BVHWriteReport`: the path and the fit residual (the largest and mean distance between the file's
+        forward kinematics and the positions).
     """
     path = Path(path)
-    if isinstance(unit, str) and unit not in UNITS:
-        raise ValueError(f"unit must be one of {', '.join(UNITS)} or a number, got {unit!r}")
-    scale = UNITS[unit] if isinstance(unit, str) else float(unit)
-    if not scale > 0:
-        raise ValueError(f"unit must be positive metres per file unit, got {unit}")
-    if rotation_order is not None:
-        rotation_order = rotation_order.upper()
-        if sorted(rotation_order) != ["X", "Y", "Z"]:
-            raise ValueError(f"rotation order must be a permutation of XYZ, e.g. ZXY, got {rotation_order!r}")
     skeleton = motion.skeleton
-    pos = motion.positions.astype(np.float64)
-    lengths = np.median(skeleton.bone_lengths(pos), axis=0)
-    free = _free_joints(motion, lengths, translated_joints)
     if hierarchy is None:
         candidate = motion.extras.get("bvh_hierarchy")
         if isinstance(candidate, BVHHierarchy) and candidate.joint_names == skeleton.joint_names:
@@ -528,30 +668,86 @@ def write_bvh(motion: Motion, path: str | Path, rotation_order: str | None = Non
     elif hierarchy.joint_names != skeleton.joint_names:
         raise ValueError(f"the hierarchy's joints {hierarchy.joint_names[:4]}... do not match skeleton "
                          f"{skeleton.name!r} ({skeleton.joint_names[:4]}...)")
-    layout = (_layout_from_hierarchy(hierarchy, rotation_order) if hierarchy is not None
-              else _default_layout(skeleton, rotation_order or "ZXY", free))
-    for j in layout:  # rest bones: the layout's directions, the motion's median lengths
-        if j.skel is not None:
-            j.free = j.free or bool(free[j.skel])
-            if j.skel != skeleton.root:
-                j.rest = _rest_offset(j.rest, lengths[j.skel], pos[0, j.skel] - pos[0, skeleton.parents[j.skel]])
-    values = _fit_channels(layout, pos, scale)
-    _write_file(path, layout, values, motion.fps, scale, precision)
-    return path
-
-
-def _free_joints(motion: Motion, lengths: np.ndarray, translated: Sequence[str] | None) -> np.ndarray:
-    """(J,) True for the root and for joints whose translation is written rather than fitted."""
-    sk = motion.skeleton
-    if translated is not None:
-        free = np.zeros(sk.num_joints, bool)
-        free[[sk.index(n) for n in translated]] = True
+    if unit is None:
+        scale = hierarchy.scale if hierarchy is not None else UNITS["cm"]
+    elif isinstance(unit, str):
+        if unit not in UNITS:
+            raise ValueError(f"unit must be one of {', '.join(UNITS)} or a number, got {unit!r}")
+        scale = UNITS[unit]
     else:
-        all_lengths = sk.bone_lengths(motion.positions.astype(np.float64))
-        stretch = all_lengths.max(axis=0) - all_lengths.min(axis=0)
-        free = stretch > np.maximum(0.05, 0.5 * lengths)
-    free[sk.root] = True
-    return free
+        scale = float(unit)
+    if not scale > 0:
+        raise ValueError(f"unit must be positive metres per file unit, got {unit}")
+    if rotation_order is not None:
+        rotation_order = rotation_order.upper()
+        if sorted(rotation_order) != ["X", "Y", "Z"]:
+            raise ValueError(f"rotation order must be a permutation of XYZ, e.g. ZXY, got {rotation_order!r}")
+    pos = motion.positions.astype(np.float64)
+    lengths = np.median(skeleton.bone_lengths(pos), axis=0)
+    stretches = _stretching_joints(motion, lengths)
+    forced = np.zeros(skeleton.num_joints, bool)
+    if translated_joints is not None:
+        forced[[skeleton.index(n) for n in translated_joints]] = True
+    frame_time = 1.0 / motion.fps
+    if hierarchy is not None:
+        if hierarchy.up == "z":  # fit in the file's own axes, so that its OFFSETs stay as they were
+            pos = pos @ _Z_UP_TO_Y_UP
+        layout = _layout_from_hierarchy(hierarchy, rotation_order, forced)
+        for j in layout:
+            if j.skel is not None and j.has_position:
+                j.free = j.free or bool(stretches[j.skel] or forced[j.skel])
+                j.observed = j.free or not rigid
+        if hierarchy.frame_time and _fps_from_frame_time(hierarchy.frame_time) == motion.fps:
+            frame_time = hierarchy.frame_time
+    else:
+        layout = _default_layout(skeleton, rotation_order or "ZXY", forced)
+        for j in layout:  # rest bones: the skeleton's directions, the motion's median lengths
+            if j.skel is not None and j.skel != skeleton.root:
+                j.rest = _rest_offset(j.rest, lengths[j.skel], pos[0, j.skel] - pos[0, skeleton.parents[j.skel]])
+    for j in layout:
+        if j.skel == skeleton.root:
+            j.free = True
+        j.observed = j.observed or j.free
+    values = _fit_channels(layout, pos, scale)
+    table = _write_file(path, layout, values, frame_time, scale, precision)
+    residual = _residual(layout, table, scale, precision, pos, skeleton)
+    side = labels_path(path)
+    if labels_file and motion.labels:
+        side.write_text(json.dumps(dict(motion.labels), indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    elif labels_file and side.is_file():
+        side.unlink()
+    return BVHWriteReport(path, side if labels_file and motion.labels else None,
+                          "hierarchy" if hierarchy is not None else "skeleton", *residual)
+
+
+def _stretching_joints(motion: Motion, lengths: np.ndarray) -> np.ndarray:
+    """(J,) True for joints whose bone length varies by more than half its median (or 5 cm): not bones."""
+    all_lengths = motion.skeleton.bone_lengths(motion.positions.astype(np.float64))
+    stretch = all_lengths.max(axis=0) - all_lengths.min(axis=0)
+    return stretch > np.maximum(0.05, 0.5 * lengths)
+
+
+def _residual(layout: list["_OutJoint"], table: np.ndarray, scale: float, precision: int, pos: np.ndarray,
+              skeleton: Skeleton) -> tuple[float, float, str, int, float]:
+    """(max, mean, worst joint, worst frame, bone mismatch) of the written file against ``pos`` (T, J, 3), in
+    the file's axes: forward kinematics of the values as written (rounded to ``precision``)."""
+    joints = [BVHJoint(j.name, j.parent, tuple(np.round(j.rest / scale, precision)), j.channels, j.end_site)
+              for j in layout]
+    local_t, local_r = _local_transforms(joints, np.round(table, precision))
+    world, _ = _world_transforms(joints, local_t, local_r)
+    where = {j.skel: k for k, j in enumerate(layout) if j.skel is not None}
+    skel, ks = list(where), list(where.values())
+    err = np.linalg.norm(world[:, ks] * scale - pos[:, skel], axis=-1)  # (T, n)
+    t, i = np.unravel_index(int(np.argmax(err)), err.shape)
+    # the file's rest bones against the motion's bones, where the file holds the bone rigid (its OFFSET)
+    moving = skeleton.bone_lengths(pos)
+    mismatch = 0.0
+    for s, k in where.items():
+        p = layout[k].parent
+        hangs = p >= 0 and layout[p].skel is not None and layout[p].skel == skeleton.parents[s]
+        if hangs and not layout[k].observed:
+            mismatch = max(mismatch, float(np.abs(moving[:, s] - np.linalg.norm(layout[k].rest)).max()))
+    return float(err.max()), float(err.mean()), skeleton.joint_names[skel[i]], int(t), mismatch
 
 
 def _rest_offset(direction: np.ndarray, length: float, fallback: np.ndarray) -> np.ndarray:
@@ -566,7 +762,8 @@ def _rest_offset(direction: np.ndarray, length: float, fallback: np.ndarray) -> 
 
 
 def _default_layout(skeleton: Skeleton, order: str, free: np.ndarray) -> list[_OutJoint]:
-    """One JOINT per skeleton joint (parents first); a zero End Site under every leaf."""
+    """One JOINT per skeleton joint (parents first); a zero End Site under every leaf; position channels on the
+    root and on the joints ``free`` marks."""
     rot = tuple(f"{a}rotation" for a in order)
     position = ("Xposition", "Yposition", "Zposition")
     out: list[_OutJoint] = []
@@ -574,10 +771,11 @@ def _default_layout(skeleton: Skeleton, order: str, free: np.ndarray) -> list[_O
     children = _children(skeleton.parents)
     for j in _preorder(skeleton):
         p = skeleton.parents[j]
-        chans = position + rot if free[j] else rot
+        chans = position + rot if free[j] or p < 0 else rot
         rest = np.zeros(3) if p < 0 else skeleton.offsets[j].astype(np.float64)
         where[j] = len(out)
-        out.append(_OutJoint(skeleton.joint_names[j], where[p] if p >= 0 else -1, j, chans, rest))
+        out.append(_OutJoint(skeleton.joint_names[j], where[p] if p >= 0 else -1, j, chans, rest,
+                             free=bool(free[j]) or p < 0))
         if not children[j]:
             out.append(_OutJoint(f"{skeleton.joint_names[j]}_end", where[j], None, (), np.zeros(3), True))
     return out
@@ -603,9 +801,11 @@ def _children(parents: Sequence[int]) -> list[list[int]]:
     return out
 
 
-def _layout_from_hierarchy(h: BVHHierarchy, order: str | None) -> list[_OutJoint]:
-    """The hierarchy's joints, channels and End Sites, with rest offsets turned into metres, Y up."""
+def _layout_from_hierarchy(h: BVHHierarchy, order: str | None, forced: np.ndarray) -> list[_OutJoint]:
+    """The hierarchy's joints, channels and End Sites, with rest offsets in metres in the file's axes; position
+    channels added to the skeleton joints ``forced`` marks that have none."""
     skel_of = {hi: k for k, hi in enumerate(h.skeleton_joints)}
+    position = ("Xposition", "Yposition", "Zposition")
     out: list[_OutJoint] = []
     for hi, joint in enumerate(h.joints):
         chans = joint.channels
@@ -617,13 +817,15 @@ def _layout_from_hierarchy(h: BVHHierarchy, order: str | None) -> list[_OutJoint
         elif len(joint.rotation_order) not in (0, 3):
             raise ValueError(f"joint {joint.name!r} has {len(joint.rotation_order)} rotation channels; "
                              "the writer needs 0 or 3")
-        rest = h.to_y_up(joint.offset) * h.scale
+        k = skel_of.get(hi)
+        if k is not None and forced[k] and not joint.has_position and not joint.end_site:
+            chans = position + chans
+        rest = np.asarray(joint.offset, np.float64) * h.scale
         fixed = None
         if hi in h.fixed_channels:  # a static root: constant transform from its recorded channel values
             vals = np.asarray(h.fixed_channels[hi], np.float64)[None, :]
             t, r = _local_transforms([BVHJoint(joint.name, -1, joint.offset, joint.channels)], vals)
-            conv = _Z_UP_TO_Y_UP if h.up == "z" else np.eye(3)
-            fixed = (conv @ t[0, 0] * h.scale, conv @ r[0, 0] @ conv.T)
+            fixed = (t[0, 0] * h.scale, r[0, 0])
         out.append(_OutJoint(joint.name, joint.parent, skel_of.get(hi), chans, rest, joint.end_site, fixed,
                              free=fixed is not None))
     return out
@@ -632,7 +834,8 @@ def _layout_from_hierarchy(h: BVHHierarchy, order: str | None) -> list[_OutJoint
 def _fit_channels(layout: list[_OutJoint], pos: np.ndarray, scale: float) -> list[np.ndarray]:
     """Channel values per layout joint, (T, len(channels)) in file units / degrees."""
     T = pos.shape[0]
-    world_p = [np.zeros((T, 3))] * len(layout)
+    world_p = [np.zeros((T, 3))] * len(layout)  # where each joint should be: observed (or constant)
+    placed = [np.zeros((T, 3))] * len(layout)  # where the file's forward kinematics puts it
     world_r = [np.broadcast_to(np.eye(3), (T, 3, 3))] * len(layout)
     children: dict[int, list[int]] = {k: [] for k in range(len(layout))}
     for k, j in enumerate(layout):
@@ -670,11 +873,23 @@ def _fit_channels(layout: list[_OutJoint], pos: np.ndarray, scale: float) -> lis
                 indirect.extend(beyond(c))
         return direct, indirect
 
+    # Joints in file order, parents first. Each joint's translation comes first (where it is, for the root and
+    # joints whose position channels carry it; else its rest offset), which places it; then its rotation, fitted
+    # to turn its rest child bones onto the observed children as seen from where it was placed, so that an
+    # error does not carry on down the chain.
     values = []
     for k, j in enumerate(layout):
         p = j.parent
         parent_r = world_r[p] if p >= 0 else np.broadcast_to(np.eye(3), (T, 3, 3))
-        parent_p = world_p[p] if p >= 0 else np.zeros((T, 3))
+        parent_p = placed[p] if p >= 0 else np.zeros((T, 3))
+        if j.fixed is not None or (j.observed and j.skel is not None and j.has_position):
+            translation = np.einsum("tji,tj->ti", parent_r, world_p[k] - parent_p) / scale
+            placed[k] = world_p[k]
+        else:
+            translation = np.broadcast_to(j.rest / scale, (T, 3))
+            placed[k] = parent_p + np.einsum("tij,j->ti", parent_r, j.rest)
+            if j.skel is None:
+                world_p[k] = placed[k]
         if j.end_site:
             values.append(np.zeros((T, 0)))
             continue
@@ -687,14 +902,11 @@ def _fit_channels(layout: list[_OutJoint], pos: np.ndarray, scale: float) -> lis
 
             def vectors(js: list[int]) -> tuple[np.ndarray, np.ndarray]:
                 rest = np.array([layout[c].rest for c in js]).reshape(-1, 3)
-                seen = np.stack([world_p[c] - world_p[k] for c in js], axis=1) if js else np.zeros((T, 0, 3))
+                seen = np.stack([world_p[c] - placed[k] for c in js], axis=1) if js else np.zeros((T, 0, 3))
                 return rest, np.einsum("tji,tkj->tki", parent_r, seen)  # into the parent's frame
 
             local = _fit_rotation(*vectors(direct), *vectors(indirect))
         world_r[k] = parent_r @ local
-        if j.skel is None and j.fixed is None:
-            world_p[k] = parent_p + np.einsum("tij,j->ti", parent_r, j.rest)
-        translation = np.einsum("tji,tj->ti", parent_r, world_p[k] - parent_p) / scale
         values.append(_channel_values(j.channels, translation, local))
     return values
 
@@ -803,8 +1015,9 @@ def _channel_values(channels: Sequence[str], translation: np.ndarray, local: np.
     return out
 
 
-def _write_file(path: Path, layout: list[_OutJoint], values: list[np.ndarray], fps: float, scale: float,
-                precision: int) -> None:
+def _write_file(path: Path, layout: list[_OutJoint], values: list[np.ndarray], frame_time: float, scale: float,
+                precision: int) -> np.ndarray:
+    """Write the file; returns the (T, C) table of channel values (before rounding)."""
     children: dict[int, list[int]] = {k: [] for k in range(len(layout))}
     for k, j in enumerate(layout):
         if j.parent >= 0:
@@ -828,8 +1041,9 @@ def _write_file(path: Path, layout: list[_OutJoint], values: list[np.ndarray], f
         stack.append((k, depth, True))
         stack.extend((c, depth + 1, False) for c in reversed(children[k]))
     table = np.concatenate(values, axis=1)
-    out += ["MOTION", f"Frames: {table.shape[0]}", f"Frame Time: {1.0 / fps:.10g}"]
+    out += ["MOTION", f"Frames: {table.shape[0]}", f"Frame Time: {frame_time:.10g}"]
     table = np.where(np.abs(table) < 0.5 * 10.0 ** -precision, 0.0, table)  # no "-0.000000"
     body = "\n".join(" ".join(fmt.format(v) for v in row) for row in table)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(out) + "\n" + body + "\n", encoding="utf-8")
+    return table

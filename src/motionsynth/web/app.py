@@ -1,13 +1,22 @@
 """The local web editor: a FastAPI app that serves the page in ``static/`` and a JSON API.
 
-    from motionsynth.synthesize import load
     from motionsynth.web import create_app
-    app = create_app(load("model.safetensors"), data_root="../shared/data")   # then: uvicorn.run(app)
+    from motionsynth.web.models import shipped_models
+    app = create_app(models=shipped_models(), data_root="../shared/data")   # then: uvicorn.run(app)
+    app = create_app(motionsynth.load("cmu"))                               # or one loaded model
+
+The server offers several models (`motionsynth.web.models`: every shipped checkpoint and any ``--checkpoint``),
+each loaded on first use. Every motion's info lists the models that take its skeleton (``models``; when none does,
+``model_message`` says which skeletons the models want), a job names its model (``model``, default: the first that
+fits), and a job for a motion that its model does not take is refused with a 422 before it is queued.
 
 Motions live in memory under short random ids (uploads, demo clips, synthesised samples; the newest
-``Limits.max_motions`` are kept). Files are only ever written inside one folder made with
-``tempfile.mkdtemp`` (uploads while they are parsed, downloads while they are written), which is removed when
-the app shuts down. Every client error is a 4xx answer whose ``detail`` names the field at fault.
+``Limits.max_motions`` are kept). Samples come back at their input's frame rate, with its frame count and frame
+numbers (the synthesizer works at its own rate and resamples back: `Synthesizer.complete`, ``rate="input"``), so
+masks sent and received always count the input's frames; generated samples are at the model's rate. A sample
+downloads as ``<clip>_<task>_<seed>_sample<k>.bvh`` (or ``.npz``). Files are only ever written inside one folder
+made with ``tempfile.mkdtemp`` (uploads while they are parsed, downloads while they are written), which is removed
+when the app shuts down. Every client error is a 4xx answer whose ``detail`` names the field at fault.
 """
 
 from __future__ import annotations
@@ -40,6 +49,7 @@ from motionsynth.motion import Motion
 from motionsynth.web import schemas
 from motionsynth.web.demos import DemoEntry, find_demo_clips
 from motionsynth.web.jobs import Job, JobManager
+from motionsynth.web.models import ModelEntry, ModelRegistry, ModelUnavailable
 from motionsynth.web.uploads import (UploadError, check_npy_header, check_npz_size, discard, receive_upload)
 
 log = logging.getLogger("motionsynth.web")
@@ -67,6 +77,7 @@ class StoredMotion:
     motion: Motion
     job_id: str | None = None
     mask: np.ndarray | None = None  # (T, J) bool for samples: the mask they were completed from
+    download: str | None = None  # file name stem for downloads (samples: <clip>_<task>_<seed>_sample<k>)
 
     def info(self) -> schemas.MotionInfo:
         m = self.motion
@@ -86,8 +97,9 @@ class MotionStore:
         self._lock = threading.Lock()
 
     def add(self, name: str, origin: str, motion: Motion, job_id: str | None = None,
-            mask: np.ndarray | None = None) -> StoredMotion:
-        item = StoredMotion(uuid.uuid4().hex[:12], name, origin, motion, job_id, mask)  # type: ignore[arg-type]
+            mask: np.ndarray | None = None, download: str | None = None) -> StoredMotion:
+        item = StoredMotion(uuid.uuid4().hex[:12], name, origin, motion, job_id, mask,  # type: ignore[arg-type]
+                            download)
         with self._lock:
             self._items[item.id] = item
             self._bytes += motion.positions.nbytes
@@ -141,6 +153,33 @@ def _safe_filename(name: str, suffix: str) -> str:
     return f"{stem[:80]}{suffix}"
 
 
+def _task_word(job: Job) -> str:
+    """A job's task for download names: the kinds of its mask's terms (``inbetween``, ``predict-joints``; an
+    array mask by its text form where it has one, else ``custom``), or ``generate``."""
+    from motionsynth.masks import MaskSpec, mask_to_spec
+
+    if job.task == "generate":
+        return "generate"
+    spec = None
+    try:
+        if job.spec is not None:
+            spec = MaskSpec.parse(job.spec)
+        elif job.mask is not None:
+            spec = mask_to_spec(job.mask, job.motion.skeleton if job.motion is not None else None)
+    except Exception:  # a name is never worth failing a finished job for
+        spec = None
+    if spec is None:
+        return "custom"
+    return "-".join(dict.fromkeys(str(t).split(":")[0] for t in spec.terms))
+
+
+def _sample_download_name(clip: str, job: Job, k: int) -> str:
+    """``<clip>_<task>_<seed>_sample<k>`` (k from 1; seed ``random`` for an unseeded job)."""
+    stem = _safe_filename(clip, "")[:60]
+    seed = "random" if job.seed is None else str(job.seed)
+    return f"{stem}_{_task_word(job)}_{seed}_sample{k}"
+
+
 def _load_motion_file(path: Path, limits: Limits, display: str) -> Motion:
     """Read an uploaded file with `motionsynth.formats.load`; any failure becomes an `UploadError`."""
     from motionsynth import formats
@@ -188,14 +227,17 @@ def _validation_message(errors: list[dict[str, Any]]) -> str:
 
 
 # ---------------------------------------------------------------------------------------------- the app
-def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None = None,
-               limits: Limits = Limits(), temp_parent: str | os.PathLike | None = None) -> FastAPI:
+def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
+               data_root: str | os.PathLike | None = None, limits: Limits = Limits(),
+               temp_parent: str | os.PathLike | None = None) -> FastAPI:
     """The editor's app.
 
     Args:
-        synthesizer: an object with ``complete(motion, mask, action=, style=, samples=, seed=)``,
+        synthesizer: one model: an object with ``complete(motion, mask, action=, style=, samples=, seed=)``,
             ``generate(action, style=, frames=, samples=, seed=)``, ``actions``, ``styles``, ``skeleton`` and
-            ``fps`` (as `motionsynth.synthesize.load` returns); None serves a viewer that cannot synthesise.
+            ``fps`` (as `motionsynth.synthesize.load` returns; ``check_motion`` and a ``temperature`` keyword are
+            used when it has them). None (and no ``models``) serves a viewer that cannot synthesise.
+        models: the server's models instead (`motionsynth.web.models.shipped_models`), each loaded on first use.
         data_root: folder with the datasets whose test clips are offered as demos (default:
             ``$MOTIONSYNTH_DATA``; no demos when neither is set).
         limits: sizes and counts a request may ask for.
@@ -211,14 +253,27 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
     def store_job_results(job: Job) -> None:
         base = job.motion_id and _name_of(store, job.motion_id) or (job.action or "motion")
         for k, m in enumerate(job.results):
-            # The mask as the synthesizer applied it (at its frame rate), else the one asked for.
+            # The mask as the synthesizer applied it (at the sample's frames), else the one asked for.
             mask = next((x for x in (m.extras.get("mask"), job.mask)
                          if x is not None and np.shape(x) == m.positions.shape[:2]), None)
             item = store.add(f"{base} sample {k + 1}", "sample", m, job_id=job.id,
-                             mask=None if mask is None else np.asarray(mask, bool))
+                             mask=None if mask is None else np.asarray(mask, bool),
+                             download=_sample_download_name(base, job, k + 1))
             job.result_ids.append(item.id)
 
-    jobs = JobManager(synthesizer, store_job_results, limits.max_jobs) if synthesizer is not None else None
+    if models is not None and synthesizer is not None:
+        raise ValueError("create_app takes a synthesizer or models, not both")
+    registry = models if models is not None else (
+        ModelRegistry.single(synthesizer) if synthesizer is not None else ModelRegistry([]))
+    jobs = JobManager(synthesizer, store_job_results, limits.max_jobs) if registry else None
+
+    def motion_info(item: StoredMotion) -> schemas.MotionInfo:
+        info = item.info()
+        if registry:
+            info.models = [e.name for e in registry.fitting(item.motion)]
+            if not info.models:
+                info.model_message = registry.refusal(item.motion)
+        return info
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
@@ -232,6 +287,7 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
     app.state.workdir = workdir
     app.state.store = store
     app.state.jobs = jobs
+    app.state.models = registry
     app.state.limits = limits
     # If the app is dropped without a shutdown (a test that never started it), the folder still goes.
     weakref.finalize(app, shutil.rmtree, workdir, True)
@@ -253,7 +309,8 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
     # ------------------------------------------------------------------ info
     @app.get("/api/info", response_model=schemas.ServerInfo, tags=["info"])
     def info() -> schemas.ServerInfo:
-        return schemas.ServerInfo(version=__version__, synthesizer=_synth_info(synthesizer), demos=len(demos),
+        return schemas.ServerInfo(version=__version__, synthesizer=_synth_info(registry.default),
+                                  models=registry.infos(), demos=len(demos),
                                   limits=schemas.LimitsInfo(max_upload_bytes=limits.max_upload_bytes,
                                                             max_frames=limits.max_frames,
                                                             max_samples=limits.max_samples))
@@ -269,7 +326,7 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
         if entry is None:
             raise HTTPException(404, f"demo_id: no demo clip {body.demo_id!r}; GET /api/demos lists them")
         motion = await run_in_threadpool(_load_demo, entry)
-        return store.add(entry.name, "demo", motion).info()
+        return motion_info(store.add(entry.name, "demo", motion))
 
     # ------------------------------------------------------------------ motions
     @app.post("/api/motions", response_model=schemas.MotionInfo, status_code=201, tags=["motions"],
@@ -308,18 +365,18 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
             if value:
                 labels[key] = value[:100]
         motion = replace(motion, labels=labels, source=upload.filename)
-        return store.add(upload.filename, "upload", motion).info()
+        return motion_info(store.add(upload.filename, "upload", motion))
 
     @app.get("/api/motions", response_model=list[schemas.MotionInfo], tags=["motions"])
     def list_motions() -> list[schemas.MotionInfo]:
-        return [item.info() for item in store.list()]
+        return [motion_info(item) for item in store.list()]
 
     @app.get("/api/motions/{motion_id}", response_model=schemas.MotionFrames, tags=["motions"],
              responses={404: err})
     def motion_frames(motion_id: str) -> Response:
         """A motion's frames: positions (T, J, 3) in metres, Y up, with its skeleton and rate."""
         item = store.get(motion_id)
-        head = item.info().model_dump()
+        head = motion_info(item).model_dump()
         head["skeleton_info"] = _skeleton_info(item.motion).model_dump()
         head["mask"] = mask_to_rows(item.mask) if item.mask is not None else None
         # The positions are spliced in as text: validating 10^6 floats through pydantic buys nothing.
@@ -337,7 +394,7 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
         """The motion as BVH (`motionsynth.formats.bvh.write_bvh`) or npz (`motionsynth.formats.save`)."""
         item = store.get(motion_id)
         data = await run_in_threadpool(_write_motion, item.motion, format, workdir, item.mask)
-        filename = _safe_filename(item.name, f".{format}")
+        filename = _safe_filename(item.download or item.name, f".{format}")
         media = "text/plain; charset=utf-8" if format == "bvh" else "application/octet-stream"
         return Response(data, media_type=media,
                         headers={"Content-Disposition": f'attachment; filename="{filename}"'})
@@ -363,19 +420,25 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
                                      "`motionsynth serve --checkpoint FILE`")
         if body.samples > limits.max_samples:
             raise HTTPException(422, f"samples: at most {limits.max_samples} per job, got {body.samples}")
-        action = _check_label("action", body.action, getattr(synthesizer, "actions", ()))
-        style = _check_label("style", body.style, getattr(synthesizer, "styles", ()))
+        item = store.get(body.motion_id) if body.motion_id is not None else None
+        entry, synth = _choose_model(registry, body.model, item.motion if item is not None else None)
+        action = _check_label("action", body.action, getattr(synth, "actions", ()))
+        style = _check_label("style", body.style, getattr(synth, "styles", ()))
+        if body.temperature is not None and body.temperature != 1.0 and not _takes_temperature(synth):
+            raise HTTPException(422, f"temperature: model {entry.name!r} takes no temperature")
+        temperature = body.temperature if _takes_temperature(synth) else None
         if body.motion_id is None:
             if body.mask is not None:
                 raise HTTPException(422, "mask: a mask needs a motion_id to apply to")
-            if action is None and getattr(synthesizer, "actions", ()):
+            if action is None and getattr(synth, "actions", ()):
                 raise HTTPException(422, "action: generating without a motion needs an action label")
-            frames = body.frames or int(getattr(synthesizer, "window", None) or 120)
+            frames = body.frames or int(getattr(synth, "window", None) or 120)
             if frames > limits.max_frames:
                 raise HTTPException(422, f"frames: at most {limits.max_frames}, got {frames}")
-            job = Job("generate", body.samples, action=action, style=style, seed=body.seed, frames=frames)
+            job = Job("generate", body.samples, action=action, style=style, seed=body.seed, frames=frames,
+                      temperature=temperature, model=entry.name, synthesizer=synth)
         else:
-            item = store.get(body.motion_id)
+            assert item is not None
             if body.mask is None:
                 raise HTTPException(422, "mask: give a mask text (e.g. 'inbetween:10:30') or a (T, J) array")
             if body.frames is not None:
@@ -383,22 +446,23 @@ def create_app(synthesizer: Any = None, *, data_root: str | os.PathLike | None =
             mask = (_parse_spec(body.mask, item.motion, body.seed) if isinstance(body.mask, str)
                     else _mask_array(body.mask, item.motion))
             job = Job("complete", body.samples, motion=item.motion, motion_id=item.id, mask=mask, action=action,
-                      style=style, seed=body.seed)
-        return _job_status(jobs.submit(job), store)
+                      style=style, seed=body.seed, spec=body.mask if isinstance(body.mask, str) else None,
+                      temperature=temperature, model=entry.name, synthesizer=synth)
+        return _job_status(jobs.submit(job), store, motion_info)
 
     @app.get("/api/jobs", response_model=list[schemas.JobStatus], tags=["synthesis"])
     def list_jobs() -> list[schemas.JobStatus]:
-        return [_job_status(j, store, with_mask=False) for j in (jobs.list() if jobs else [])]
+        return [_job_status(j, store, motion_info, with_mask=False) for j in (jobs.list() if jobs else [])]
 
     @app.get("/api/jobs/{job_id}", response_model=schemas.JobStatus, tags=["synthesis"], responses={404: err})
     def job_status(job_id: str) -> schemas.JobStatus:
-        return _job_status(_get_job(jobs, job_id), store)
+        return _job_status(_get_job(jobs, job_id), store, motion_info)
 
     @app.delete("/api/jobs/{job_id}", response_model=schemas.JobStatus, tags=["synthesis"], responses={404: err})
     def cancel_job(job_id: str) -> schemas.JobStatus:
         """Ask a job to stop; it does between samples (or between windows, for synthesizers that report them)."""
         _get_job(jobs, job_id)
-        return _job_status(jobs.cancel(job_id), store)  # type: ignore[union-attr, arg-type]
+        return _job_status(jobs.cancel(job_id), store, motion_info)  # type: ignore[union-attr, arg-type]
 
     return app
 
@@ -415,15 +479,45 @@ def _resolve_data_root(explicit: str | os.PathLike | None) -> Path | None:
         return None
 
 
-def _synth_info(synthesizer: Any) -> schemas.SynthesizerInfo:
-    if synthesizer is None:
+def _synth_info(entry: ModelEntry | None) -> schemas.SynthesizerInfo:
+    if entry is None:
         return schemas.SynthesizerInfo(available=False, message="no model loaded: viewing and export only")
-    skeleton = getattr(synthesizer, "skeleton", None)
-    window = getattr(synthesizer, "window", None)
-    return schemas.SynthesizerInfo(available=True, actions=list(getattr(synthesizer, "actions", ()) or ()),
-                                   styles=list(getattr(synthesizer, "styles", ()) or ()),
-                                   skeleton=getattr(skeleton, "name", None), fps=getattr(synthesizer, "fps", None),
-                                   window=int(window) if window else None)
+    m = entry.meta
+    return schemas.SynthesizerInfo(available=entry.error is None, actions=list(m.actions), styles=list(m.styles),
+                                   skeleton=getattr(m.skeleton, "name", None), fps=m.fps, window=m.window,
+                                   message=entry.error)
+
+
+def _choose_model(registry: ModelRegistry, name: str | None, motion: Motion | None) -> tuple[ModelEntry, Any]:
+    """The model a job asked for (or the first that takes ``motion``, or the default), loaded; a 422 when it
+    does not take the motion, a 503 when it cannot be loaded."""
+    if name is not None:
+        entry = registry.get(name)
+        if entry is None:
+            raise HTTPException(422, f"model: unknown model {name!r}; this server has {', '.join(registry.entries)}")
+    elif motion is not None:
+        fitting = registry.fitting(motion)
+        if not fitting:
+            raise HTTPException(422, f"model: {registry.refusal(motion)}")
+        entry = fitting[0]
+    else:
+        entry = registry.default  # type: ignore[assignment]
+    try:
+        synth = entry.get()
+    except ModelUnavailable as e:
+        raise HTTPException(503, f"model: {e}") from None
+    if motion is not None:
+        why = entry.misfit(motion)  # now with the loaded model's own check
+        if why is not None:
+            raise HTTPException(422, f"model: {why}")
+    return entry, synth
+
+
+def _takes_temperature(synthesizer: Any) -> bool:
+    from motionsynth.web.jobs import _accepts
+
+    fn = getattr(synthesizer, "complete", None)
+    return fn is not None and _accepts(fn, "temperature")
 
 
 def _name_of(store: MotionStore, motion_id: str) -> str | None:
@@ -451,7 +545,7 @@ def _write_motion(motion: Motion, fmt: str, workdir: Path, mask: np.ndarray | No
         if fmt == "bvh":
             from motionsynth.formats.bvh import write_bvh
 
-            write_bvh(motion, path)
+            write_bvh(motion, path, labels_file=False)  # one file: no labels.json beside it
         else:  # a sample's npz keeps the mask it was completed from ("mask", True = given)
             fits = mask is not None and mask.shape == motion.positions.shape[:2]
             formats.save(motion, path, **({"mask": mask} if fits else {}))
@@ -502,15 +596,18 @@ def _get_job(jobs: JobManager | None, job_id: str) -> Job:
     return job
 
 
-def _job_status(job: Job, store: MotionStore, with_mask: bool = True) -> schemas.JobStatus:
+def _job_status(job: Job, store: MotionStore, motion_info: Any = None,
+                with_mask: bool = True) -> schemas.JobStatus:
     samples = []
     if job.state == "done":
         for motion_id in job.result_ids:
             try:
-                samples.append(store.get(motion_id).info())
+                item = store.get(motion_id)
             except HTTPException:
-                pass  # dropped from memory since
+                continue  # dropped from memory since
+            samples.append(motion_info(item) if motion_info is not None else item.info())
     return schemas.JobStatus(id=job.id, state=job.state, task=job.task, progress=job.progress, done=job.done,
                              total=job.samples, message=job.message, error=job.error, motion_id=job.motion_id,
-                             samples=samples,
+                             model=job.model, seed=job.seed, temperature=job.temperature, action=job.action,
+                             style=job.style, samples=samples,
                              mask=mask_to_rows(job.mask) if with_mask and job.mask is not None else None)

@@ -34,11 +34,15 @@ class Job:
     samples: int
     motion: Motion | None = None
     motion_id: str | None = None
-    mask: np.ndarray | None = None  # (T, J) bool, True = given
+    mask: np.ndarray | None = None  # (T, J) bool, True = given, at the motion's frames
+    spec: str | None = None  # the mask text the mask was parsed from, when it came as text
     action: str | None = None
     style: str | None = None
     seed: int | None = None
     frames: int | None = None
+    temperature: float | None = None  # None: the synthesizer's default
+    model: str | None = None  # the name of the server's model that draws the samples
+    synthesizer: Any = field(default=None, repr=False)  # that model (None: the JobManager's)
     id: str = field(default_factory=lambda: uuid.uuid4().hex[:12])
     state: str = "queued"
     progress: float = 0.0
@@ -77,6 +81,10 @@ def run_job(synthesizer: Any, job: Job) -> list[Motion]:
         fn = synthesizer.complete
         args = (job.motion, job.mask)
         kwargs = {"action": job.action, "style": job.style}
+    if job.temperature is not None:
+        if not _accepts(fn, "temperature"):
+            raise TypeError("this synthesizer takes no temperature")
+        kwargs["temperature"] = job.temperature
     total = job.samples
 
     if _accepts(fn, "progress"):
@@ -118,7 +126,10 @@ def _checked(motions: list) -> list[Motion]:
 
 
 class JobManager:
-    """Queues jobs for one worker thread (synthesis is heavy; one at a time keeps the machine responsive)."""
+    """Queues jobs for one worker thread (synthesis is heavy; one at a time keeps the machine responsive).
+
+    Each job names its synthesizer (``Job.synthesizer``, one of the server's models); ``synthesizer`` is for jobs
+    that do not."""
 
     def __init__(self, synthesizer: Any, on_done: Callable[[Job], None], max_jobs: int = 64):
         self.synthesizer = synthesizer
@@ -170,7 +181,7 @@ class JobManager:
             return
         job.state, job.message = "running", "starting"
         try:
-            results = run_job(self.synthesizer, job)
+            results = run_job(job.synthesizer if job.synthesizer is not None else self.synthesizer, job)
             job.results = results
             self.on_done(job)
         except Exception as e:  # a failed job reports why; the server keeps serving

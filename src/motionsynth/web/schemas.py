@@ -11,6 +11,8 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 JobState = Literal["queued", "running", "done", "failed", "cancelled"]
+#: The largest ``temperature`` a job may ask for.
+MAX_TEMPERATURE = 3.0
 
 
 class _Strict(BaseModel):
@@ -42,9 +44,29 @@ class SynthesizerInfo(BaseModel):
     message: str | None = Field(None, description="why no synthesizer is loaded, when it is not")
 
 
+class ModelInfo(BaseModel):
+    name: str = Field(description="pass it as a job's `model`")
+    default: bool = Field(False, description="the model used when a request names none and no clip decides")
+    loaded: bool = Field(description="models are loaded on first use; false until then")
+    available: bool = Field(True, description="false when the model could not be loaded (see `error`)")
+    source: Literal["shipped", "checkpoint", "given"] = Field(
+        description="shipped with motionsynth, the server's --checkpoint, or given to create_app")
+    skeleton: str | None = Field(None, description="name of the skeleton the model was trained on; a clip must "
+                                                   "be on it (same joints and hierarchy)")
+    joints: int | None = None
+    fps: float | None = Field(None, description="the model's own frame rate (samples come back at the clip's)")
+    window: int | None = Field(None, description="frames the model synthesises at once")
+    actions: list[str] = Field([], description="action labels a job may ask this model for")
+    styles: list[str] = Field([], description="style labels a job may ask this model for")
+    licence: str | None = Field(None, description="the terms the weights inherit from their training data")
+    commercial_use: bool | None = None
+    error: str | None = Field(None, description="why the model cannot be used, when it cannot")
+
+
 class ServerInfo(BaseModel):
     version: str
-    synthesizer: SynthesizerInfo
+    synthesizer: SynthesizerInfo = Field(description="the default model (see `models` for all of them)")
+    models: list[ModelInfo] = Field([], description="every model this server offers, the default first")
     limits: LimitsInfo
     demos: int = Field(description="number of demo clips found under the data root")
 
@@ -60,6 +82,10 @@ class MotionInfo(BaseModel):
     labels: dict[str, str] = {}
     format: str | None = None
     job_id: str | None = Field(None, description="the job that synthesised it, for samples")
+    models: list[str] = Field([], description="the server's models that take this motion's skeleton, the one "
+                                              "a job without `model` uses first")
+    model_message: str | None = Field(None, description="when no model takes the motion: which skeletons the "
+                                                        "models want")
 
 
 class MotionFrames(MotionInfo):
@@ -99,12 +125,21 @@ class JobRequest(_Strict):
     motion_id: str | None = Field(None, max_length=64,
                                   description="the motion to complete; leave out to generate from the action")
     mask: str | list[list[bool]] | None = Field(
-        None, description="mask text (see POST /api/masks) or an explicit (T, J) array, true = given; "
+        None, description="mask text (see POST /api/masks) or an explicit (T, J) array, true = given, over the "
+                          "motion's own frames (the samples come back at its frame rate and frame count); "
                           "required with motion_id")
-    action: str | None = Field(None, max_length=100)
-    style: str | None = Field(None, max_length=100)
+    model: str | None = Field(None, max_length=200,
+                              description="which of the server's models (GET /api/info lists them) draws the "
+                                          "samples; default: the first that takes the motion's skeleton, or the "
+                                          "default model for generation. A motion on another skeleton than the "
+                                          "model's is refused (422) before the job is queued")
+    action: str | None = Field(None, max_length=100, description="one of the model's actions")
+    style: str | None = Field(None, max_length=100, description="one of the model's styles")
     samples: int = Field(1, ge=1, description="how many alternatives to draw (at most the server's max_samples)")
     seed: int | None = Field(None, ge=0, lt=2**32)
+    temperature: float | None = Field(None, ge=0.0, le=MAX_TEMPERATURE,
+                                      description="scale of the model's sampling noise: 0 = its mean, 1 = as "
+                                                  "trained (default), more = wilder")
     frames: int | None = Field(None, ge=1, description="length of a generated motion (generation only)")
 
 
@@ -118,6 +153,11 @@ class JobStatus(BaseModel):
     message: str = ""
     error: str | None = None
     motion_id: str | None = None
+    model: str | None = Field(None, description="the model that draws the samples")
+    seed: int | None = None
+    temperature: float | None = None
+    action: str | None = None
+    style: str | None = None
     samples: list[MotionInfo] = []
     mask: list[str] | None = Field(None, description="the mask used, '1' = given (complete jobs)")
 

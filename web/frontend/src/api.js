@@ -77,6 +77,8 @@ export function toMotion(frames) {
     skeleton: frames.skeleton,
     positions,
     mask: frames.mask ? rowsToMask(frames.mask, J) : null,
+    models: frames.models || [], // the server's models that take this skeleton
+    modelMessage: frames.model_message || null, // when none does: what they want
   };
 }
 

@@ -76,7 +76,7 @@ class Rig {
     this.frame = frame;
     for (let j = 0; j < J; j++) {
       this.jointPosition(frame, j, this._a);
-      const s = this.scaleOf(j);
+      const s = this.scaleOf(j, frame);
       this._m.makeScale(s, s, s).setPosition(this._a);
       this.joints.setMatrixAt(j, this._m);
       this.joints.setColorAt(j, this.colorOf(frame, j));

@@ -1,0 +1,83 @@
+"""Blender's own BVH importer reads what motionsynth writes (issue #15 item 6).
+
+BVH files written by `write_bvh` (a Bandai-Namco completion on the input's hierarchy, a CMU clip and a CMU-model
+sample on the skeleton ``cmu38``) are imported by ``bpy.ops.import_anim.bvh`` in a background Blender
+(tests/formats/blender_bvh_heads.py); every joint's world head position at every frame is compared with
+motionsynth's reader and with the positions the file was written from: within 1 mm. `.ci/run` installs Debian's
+``blender``; without it the test is skipped, saying so.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from motionsynth.formats import read_cmu_expmap
+from motionsynth.formats.bvh import BVHFitWarning, read_bvh, write_bvh_report
+from motionsynth.synthesize import SHIPPED, load
+
+SCRIPT = Path(__file__).with_name("blender_bvh_heads.py")
+BANDAI_CLIP = "bandai_namco_2/data/dataset-2_walk_elderly_007.bvh"
+CMU_WALK = "cmu_mocap/test/walking/walking_1.txt"
+MM = 1e-3
+
+pytestmark = pytest.mark.slow
+
+
+def blender() -> str:
+    exe = shutil.which("blender")
+    if exe is None:
+        pytest.skip("BLENDER IS NOT INSTALLED: the test that imports motionsynth's BVH files with Blender's own "
+                    "importer did not run (`apt-get install -y --no-install-recommends blender`, as .ci/run does)")
+    return exe
+
+
+def blender_heads(files: list[Path], out: Path) -> dict:
+    cmd = [blender(), "--background", "--factory-startup", "--python-exit-code", "1", "--python", str(SCRIPT),
+           "--", str(out)] + [str(f) for f in files]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0 and out.is_file(), f"blender failed:\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
+    return json.loads(out.read_text())
+
+
+def test_blender_imports_our_bvh_files_where_we_put_them(tmp_path, data_root):
+    written = []  # (path, the positions it was written from, scale of the file)
+    cmu = read_cmu_expmap(data_root / CMU_WALK)[1:121]
+    written.append((write_bvh_report(cmu, tmp_path / "cmu_clip.bvh"), cmu))
+    if (SHIPPED["bandai"] / "model.safetensors").is_file():
+        clip = read_bvh(data_root / BANDAI_CLIP)[:64]
+        sample = load("bandai").complete(clip, "inbetween:10:30", action="walk", style="elderly", seed=0)[0]
+        written.append((write_bvh_report(sample, tmp_path / "bandai_sample.bvh"), sample))
+    if (SHIPPED["cmu"] / "model.safetensors").is_file():
+        synth = load("cmu")
+        sample = synth.complete(cmu.resample(synth.fps), "inbetween:10:30", action="walking", seed=0)[0]
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", BVHFitWarning)  # its residual is checked below, whatever it is
+            written.append((write_bvh_report(sample, tmp_path / "cmu_sample.bvh"), sample))
+
+    record = blender_heads([r.path for r, _ in written], tmp_path / "heads.json")
+    print(f"Blender {record['blender']} (Python {record['python']}); its importer's 'rU' patched: "
+          f"{record['patched_rU']}")
+    for report, source in written:
+        mine = read_bvh(report.path, keep_static_root=True)  # every JOINT is a Blender bone, joint_Root too
+        theirs = record["files"][str(report.path)]
+        assert theirs["first_frame"] == 1
+        heads = np.array(theirs["heads"]) * mine.extras["bvh_hierarchy"].scale  # (T, bones, 3), metres
+        assert heads.shape[0] == mine.num_frames
+        idx = [theirs["names"].index(n) for n in mine.skeleton.joint_names]
+        reader = np.linalg.norm(heads[:, idx] - mine.positions, axis=-1)
+        cols = [mine.skeleton.index(n) for n in source.skeleton.joint_names]
+        written_from = np.linalg.norm(heads[:, idx][:, cols] - source.positions, axis=-1)
+        print(f"{report.path.name}: Blender vs motionsynth's reader max {reader.max() / MM:.4f} mm; vs the "
+              f"positions written max {written_from.max() / MM:.4f} mm, mean {written_from.mean() / MM:.4f} mm; "
+              f"{report.summary()}")
+        assert reader.max() <= 0.01 * MM  # two readers of one file
+        assert written_from.max() == pytest.approx(report.residual_max, abs=0.01 * MM)
+        if report.ok:
+            assert written_from.max() <= 1 * MM
