@@ -280,7 +280,7 @@ def test_bone_waves_visit_every_bone_in_order_and_reproduce_the_one_by_one_proje
 
     skeleton = motionsynth.load(name).skeleton
     parents = skeleton.parents
-    bones = [(j, parents[j]) for j in topological_order(parents) if parents[j] >= 0]
+    bones = tuple((j, parents[j]) for j in topological_order(parents) if parents[j] >= 0)
     waves = bone_waves(bones, rounds=3)
     assert sorted(np.concatenate(waves).tolist()) == sorted(list(range(len(bones))) * 3)  # each bone once a round
     for wave in waves:  # no joint twice in a wave

@@ -5,6 +5,7 @@ The windows are joint positions in metres; `motionsynth.representation` turns th
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
@@ -273,14 +274,20 @@ class WindowDataset:
         """(N, T, J, 3) windows reflected in a vertical plane with left and right joints swapped
         (`Skeleton.mirror_joints`), and their label indices with left and right swapped where the names say so
         (``walk-turn-left`` <-> ``walk-turn-right``): a mirrored walk is a walk of the same skeleton."""
-        out = windows[:, :, list(self.skeleton.mirror_joints())] * np.array([-1.0, 1.0, 1.0], np.float32)
-        swapped = {}
-        for k, v in labels.items():
-            names = self.labels.get(k, [])
+        joints, label_maps = self._mirror_maps
+        out = windows[:, :, joints] * np.array([-1.0, 1.0, 1.0], np.float32)
+        return out.astype(np.float32), {k: label_maps[k][v] for k, v in labels.items()}
+
+    @functools.cached_property
+    def _mirror_maps(self) -> tuple[list[int], dict[str, np.ndarray]]:
+        """The joint permutation of `mirrored`, and per label kind the index of each label's mirror image, with
+        one more entry so that index -1 (no label) stays -1 (worked out once per dataset, not per batch)."""
+        maps = {}
+        for k, names in self.labels.items():
             # a sided label whose other side the data lacks (only walk-turn-left known) becomes no label
             other = [names.index(m) if m in names else -1 for m in map(side_swapped, names)]
-            swapped[k] = np.array(other + [-1], np.int64)[v]  # index -1 (no label) stays -1
-        return out.astype(np.float32), swapped
+            maps[k] = np.array(other + [-1], np.int64)
+        return list(self.skeleton.mirror_joints()), maps
 
     def sliding_windows(self, stride: int) -> tuple[np.ndarray, list[tuple[int, int]]]:
         """Every window at the given stride: (N, T, J, 3) and the (clip index, start frame) of each."""

@@ -267,10 +267,8 @@ class Decoder(nn.Module):
         (cond_channels, T) per distinct label pair), with each block's AAM modulations computed from them."""
         labels = torch.cat([one_hot(action, self.cfg.num_actions, batch, device),
                             one_hot(style, self.cfg.num_styles, batch, device)], dim=1)
-        if batch == 0 or bool((labels == labels[:1]).all()):
-            distinct, rows = labels[:1], None  # every sample of a request shares its labels
-        else:
-            distinct, rows = torch.unique(labels, dim=0, return_inverse=True)
+        first, rows = group_rows(labels)  # every sample of a request shares its labels: one group
+        distinct = labels[first]
         U = distinct.shape[0]
         t_enc = time_encoding(length, self.cfg.time_channels, device)[None].expand(U, -1, -1)
         maps = torch.cat([distinct[:, :, None].expand(-1, -1, length), t_enc], dim=1)
@@ -400,20 +398,29 @@ class CVAE(nn.Module):
         return m * series + (1 - m) * out
 
 
+def group_rows(flat: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None]:
+    """(first, rows) for the B rows of ``flat`` (B, ...): ``first`` (U,) the index of one row of each distinct
+    row, ``rows`` (B,) each row's group, so that ``flat[first][rows]`` equals ``flat``; ``rows`` is None when all
+    rows are one (``first`` is then ``[0]``, or empty for B = 0)."""
+    B = flat.shape[0]
+    if B <= 1 or bool((flat == flat[:1]).all()):
+        return torch.arange(min(B, 1), device=flat.device), None
+    _, rows = torch.unique(flat.reshape(B, -1), dim=0, return_inverse=True)
+    groups = int(rows.max()) + 1
+    first = torch.full((groups,), B, dtype=torch.long, device=flat.device).scatter_reduce(
+        0, rows, torch.arange(B, device=flat.device), "amin")
+    return first, rows
+
+
 def distinct_rows(fn, *inputs: torch.Tensor) -> list[torch.Tensor]:
     """``fn(*inputs)`` (a list of tensors with the batch first), evaluated once per distinct batch row of the
     inputs: the K samples of a request share their given part, so the encoder need not see it K times."""
     B = inputs[0].shape[0]
-    flat = torch.cat([x.reshape(B, -1) for x in inputs], dim=1)
-    if B <= 1:
+    first, rows = group_rows(torch.cat([x.reshape(B, -1) for x in inputs], dim=1))
+    if len(first) == B:
         return fn(*inputs)
-    if bool((flat == flat[:1]).all()):
-        return [y.expand(B, *y.shape[1:]) for y in fn(*(x[:1] for x in inputs))]
-    distinct, rows = torch.unique(flat, dim=0, return_inverse=True)
-    if len(distinct) == B:
-        return fn(*inputs)
-    first = torch.full((len(distinct),), B, dtype=torch.long).scatter_reduce(0, rows, torch.arange(B), "amin")
-    return [y[rows] for y in fn(*(x[first] for x in inputs))]
+    outputs = fn(*(x[first] for x in inputs))
+    return [y.expand(B, *y.shape[1:]) for y in outputs] if rows is None else [y[rows] for y in outputs]
 
 
 def reparameterise(mu: torch.Tensor, logvar: torch.Tensor, eps: torch.Tensor) -> torch.Tensor:

@@ -11,6 +11,7 @@ Everything here is inference code: datasets, synthesis, baselines and training i
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Sequence
 
@@ -466,7 +467,7 @@ def hold_bone_lengths(positions: np.ndarray, mask: np.ndarray, parents: Sequence
     share = np.maximum(ends_j + ends_p, 1.0)
     # the part of a bone's correction each end takes: half each when both are synthesised, none when given
     take_j, take_p, length = ends_j / share, ends_p / share, lengths[child]
-    for wave in bone_waves(bones, rounds):
+    for wave in bone_waves(tuple(bones), rounds):
         j, p = child[wave], parent[wave]
         xj, xp = x[j], x[p]
         bone = xj - xp  # (n, 3, N)
@@ -479,7 +480,8 @@ def hold_bone_lengths(positions: np.ndarray, mask: np.ndarray, parents: Sequence
     return out
 
 
-def bone_waves(bones: Sequence[tuple[int, int]], rounds: int) -> list[np.ndarray]:
+@functools.lru_cache(maxsize=64)  # one schedule per skeleton and mask pattern, asked for on every request
+def bone_waves(bones: tuple[tuple[int, int], ...], rounds: int) -> tuple[np.ndarray, ...]:
     """``rounds`` passes over ``bones`` (in order) regrouped into waves: each wave a set of bone indices that share
     no joint, every visit placed after the visits before it that touch one of its joints. Running the waves in
     order gives the result of the visits one by one (38 bones x 20 rounds: 740 visits in 90 waves)."""
@@ -492,4 +494,4 @@ def bone_waves(bones: Sequence[tuple[int, int]], rounds: int) -> list[np.ndarray
                 waves.append([])
             waves[w].append(b)
             done_at[j] = done_at[p] = w
-    return [np.array(w) for w in waves]
+    return tuple(np.array(w) for w in waves)

@@ -520,8 +520,7 @@ class Synthesizer:
         parents = self.skeleton.parents
         lengths = bone_lengths_of(positions, mask, parents, self.skeleton.rest_bone_lengths if rest is None else rest)
         samples = samples.copy()
-        # contiguous: hold_bone_lengths works on a reshaped view of its copy, and `a[:, rows]` need not be C-ordered
-        samples[:, rows] = hold_bone_lengths(np.ascontiguousarray(samples[:, rows]), mask[rows], parents, lengths)
+        samples[:, rows] = hold_bone_lengths(samples[:, rows], mask[rows], parents, lengths)
         return samples
 
     def _bank_prior(self, known: np.ndarray, K: int, action: int, style: int,
