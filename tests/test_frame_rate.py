@@ -61,7 +61,7 @@ def check_samples(out, source: Motion, mask: np.ndarray) -> None:
 # ---------------------------------------------------------------------------------------------- the API
 def test_a_120hz_clip_comes_back_at_120hz_with_its_frames(synth, clip):
     """inbetween:40:60 counts 120 Hz frames: 0-39 and 100-199 come back as given, 40-99 are synthesised, every
-    synthesised odd frame lies half-way between the 60 fps frames around it, and the model ran window by window
+    synthesised odd frame lies half-way between the 60 fps frames around it (to 1 mm: bones are held again there), and the model ran window by window
     at its own rate (the seams, in 120 Hz frame numbers, say where)."""
     calls = []
     out = synth.complete(clip, "inbetween:40:60", samples=2, seed=0, progress=lambda d, n: calls.append((d, n)))
@@ -74,7 +74,9 @@ def test_a_120hz_clip_comes_back_at_120hz_with_its_frames(synth, clip):
         moved = np.abs(m.positions[40:100] - clip.positions[40:100]).max(axis=(1, 2))
         assert (moved > 1e-4).all(), "a frame of the gap came back as the input"
         p = m.positions
-        np.testing.assert_allclose(p[41:99:2], (p[40:98:2] + p[42:100:2]) / 2, atol=1e-6)
+        # half-way, up to the bone lengths held again on the in-between frames (the midpoint of two poses
+        # shortens bones a little, and a BVH of the sample would miss it)
+        np.testing.assert_allclose(p[41:99:2], (p[40:98:2] + p[42:100:2]) / 2, atol=1e-3)
     assert not np.array_equal(out[0].positions, out[1].positions)
     seams = synth.seams(mask, fps=clip.fps)
     assert len(seams) == 2 and seams.tolist() == [2 * b - 1 for b in synth.seams(mask[::2])]

@@ -6,7 +6,7 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "motionsynth"
 #: The data's path, first to last; a module may import from its own entry and the entries before it.
-PATH = ("errors", "paths", "skeleton", "motion", "formats", "representation", "baselines", "datasets", "masks",
+PATH = ("errors", "paths", "skeleton", "motion", "formats", "rig", "representation", "baselines", "datasets", "masks",
         "config", "model", "losses", "checkpoint", "train", "synthesize", "metrics", "evaluation", "render",
         "demo", "web", "cli", "__init__", "__main__")
 

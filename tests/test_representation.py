@@ -1,6 +1,7 @@
 """The model's representation: features, the canonical heading, the base of missing entries, and the map from
 the model's series back to positions that the appearance loss is measured on."""
 
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -302,6 +303,139 @@ def test_bone_waves_visit_every_bone_in_order_and_reproduce_the_one_by_one_proje
                                   hold_bone_lengths(np.ascontiguousarray(x[:, ::2]), mask[::2], parents, lengths))
 
 
+def _rigid_poses(skeleton, frames: int, seed: int) -> np.ndarray:
+    """(frames, J, 3) poses of a rigid skeleton: a random rotation at every joint (forward kinematics of the rest
+    offsets), the root wandering; every sibling set keeps its rest arrangement by construction."""
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(seed)
+    J = skeleton.num_joints
+    local = Rotation.from_rotvec(rng.normal(0, 0.5, (frames * J, 3))).as_matrix().reshape(frames, J, 3, 3)
+    world = np.zeros((frames, J, 3, 3))
+    pos = np.zeros((frames, J, 3))
+    for j in skeleton.topological_order():
+        p = skeleton.parents[j]
+        if p < 0:
+            world[:, j], pos[:, j] = local[:, j], rng.normal(0, 0.3, (frames, 3)) + [0, 1, 0]
+        else:
+            world[:, j] = world[:, p] @ local[:, j]
+            pos[:, j] = pos[:, p] + np.einsum("tij,j->ti", world[:, p], skeleton.offsets[j])
+    return pos.astype(np.float32)
+
+
+def _sibling_misfit(x: np.ndarray, skeleton, lengths: np.ndarray) -> np.ndarray:
+    """(..., T) for each frame, the largest distance of a joint's children (those with a bone, two or more) from
+    their rest arrangement turned as one about the joint (the least-squares turn)."""
+    from motionsynth.formats.bvh import _kabsch
+
+    worst = np.zeros(x.shape[:-2])
+    for p in range(skeleton.num_joints):
+        kids = [c for c in skeleton.children(p) if lengths[c] > 1e-9]
+        if len(kids) < 2:
+            continue
+        rest = skeleton.offsets[kids] / np.linalg.norm(skeleton.offsets[kids], axis=1, keepdims=True)
+        rest = rest * lengths[kids, None]
+        seen = (x[..., kids, :] - x[..., p : p + 1, :]).reshape(-1, len(kids), 3).astype(np.float64)
+        R = _kabsch(rest, seen)
+        misfit = np.linalg.norm(np.einsum("tij,kj->tki", R, rest) - seen, axis=-1).max(axis=-1)
+        worst = np.maximum(worst, misfit.reshape(x.shape[:-2]))
+    return worst
+
+
+@pytest.mark.parametrize("name", ["cmu", "bandai"])
+@pytest.mark.parametrize("ratio", [0.0, 0.5, 0.9])
+def test_holding_a_rigid_skeleton_keeps_given_joints_lengths_and_sibling_sets(name, ratio):
+    """With the skeleton's offsets the projection returns a pose of the rigid skeleton: the given entries
+    bit-exact, every bone to a synthesised joint at its length, the children of a joint with several bones (the
+    Bandai-Namco hips and chest) in their rest arrangement, and a BVH with rotations only below the root lands
+    within a millimetre of it. ``ratio``: the part of the entries given (0: generation)."""
+    import warnings
+
+    import motionsynth
+    from motionsynth.formats.bvh import BVHFitWarning, write_bvh_report
+    from motionsynth.motion import Motion
+    from motionsynth.representation import hold_bone_lengths
+
+    skeleton = motionsynth.load(name).skeleton
+    truth = _rigid_poses(skeleton, 24, seed=1)
+    rng = np.random.default_rng(2)
+    mask = rng.random(truth.shape[:2]) < ratio
+    noisy = (truth + rng.normal(0, 0.01, truth.shape)).astype(np.float32)  # a decoder's stretched guess
+    noisy[mask] = truth[mask]
+    lengths = skeleton.rest_bone_lengths
+    out = hold_bone_lengths(noisy[None], mask, skeleton.parents, lengths, offsets=skeleton.offsets)[0]
+    np.testing.assert_array_equal(out[mask], noisy[mask])  # given entries untouched, bit for bit
+    bones = skeleton.bone_lengths(out)
+    free = ~mask
+    free[:, skeleton.root] = False
+    np.testing.assert_allclose(bones[free], lengths[np.nonzero(free)[1]], atol=1e-5)
+    if ratio == 0.0:  # nothing given: exact by construction
+        np.testing.assert_allclose(bones[:, 1:], np.broadcast_to(lengths[1:], bones[:, 1:].shape), atol=1e-5)
+        assert _sibling_misfit(out, skeleton, lengths).max() < 1e-5
+    elif ratio < 0.6:  # half given: a bone to a given joint may keep a little (a chain that stalled), no more
+        np.testing.assert_allclose(bones[:, 1:], np.broadcast_to(lengths[1:], bones[:, 1:].shape), atol=5e-4)
+        assert _sibling_misfit(out, skeleton, lengths).max() < 5e-4
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", BVHFitWarning)
+        report = write_bvh_report(Motion(out, skeleton, 30.0), Path(tempfile.mkdtemp()) / "x.bvh",
+                                  labels_file=False)
+    assert report.residual_max <= (1e-5 if ratio == 0.0 else 1e-3), report.summary()
+
+
+def test_a_rigid_hold_turns_a_sibling_set_as_one():
+    """Hips with a spine and two legs, the left leg's hip joint displaced by the decoder: the hip set is turned
+    back into its rest arrangement as one (weighting the given spine), the knee below stays where it was as far
+    as its bone allows, the bones keep their lengths; with ``offsets`` left out the set stays as the decoder left
+    it."""
+    from motionsynth.representation import hold_bone_lengths
+    from motionsynth.skeleton import Skeleton
+
+    offsets = np.array([[0, 1, 0], [0, 0.2, 0], [0.1, -0.05, 0], [-0.1, -0.05, 0], [0, -0.4, 0], [0, -0.4, 0]],
+                       np.float32)
+    sk = Skeleton("hips", ("hips", "spine", "hip_l", "hip_r", "knee_l", "knee_r"), (-1, 0, 0, 0, 2, 3), offsets)
+    rest = sk.rest_positions()
+    x = rest.copy()
+    x[2] += [0.0, 0.03, 0.02]  # the left hip joint out of place: not a rotation of the set
+    mask = np.zeros(6, bool)
+    mask[[0, 1]] = True  # hips and spine given
+    lengths = sk.rest_bone_lengths
+    out = hold_bone_lengths(x[None], mask[None], sk.parents, lengths, offsets=offsets)[0]
+    np.testing.assert_array_equal(out[mask], x[mask])
+    assert _sibling_misfit(out[None], sk, lengths).max() < 1e-6
+    np.testing.assert_allclose(sk.bone_lengths(out)[1:], lengths[1:], atol=1e-6)
+    # the set is the rest one turned about the hips (the spine, given where it rests, pins the turn to its
+    # axis): both hip joints stay 5 cm below the hips
+    np.testing.assert_allclose(out[[2, 3], 1] - out[0, 1], -0.05, atol=1e-6)
+    assert np.linalg.norm(out[4] - x[4]) < 2e-3 < np.linalg.norm(out[2] - x[2])  # the knee is not dragged along
+    loose = hold_bone_lengths(x[None], mask[None], sk.parents, lengths)[0]
+    assert _sibling_misfit(loose[None], sk, lengths).max() > 0.01
+
+
+def test_a_rigid_hold_reaches_a_given_joint_across_a_nearly_straight_chain():
+    """A finger chain between a given wrist and a given fingertip, nearly straight, with a zero-length joint
+    (CMU's ``*_dup``) in it: the bone-by-bone projection crawls there (a CMU sample's BVH landed 1-3 mm off);
+    with ``offsets`` every bone comes out at its length to a micrometre."""
+    from motionsynth.representation import hold_bone_lengths
+    from motionsynth.skeleton import Skeleton
+
+    offsets = np.array([[0, 1, 0], [0.19, 0, 0], [0, 0, 0], [0.037, 0, 0], [0.030, 0, 0]], np.float32)
+    sk = Skeleton("hand", ("elbow", "wrist", "wrist_dup", "hand", "tip"), (-1, 0, 1, 2, 3), offsets)
+    angle = np.deg2rad(8.0)  # the hand bent 8 degrees at the knuckle: nearly straight
+    truth = sk.rest_positions().astype(np.float64)
+    truth[4] = truth[3] + 0.030 * np.array([np.cos(angle), np.sin(angle), 0.0])
+    x = truth + np.random.default_rng(3).normal(0, 0.004, truth.shape)
+    mask = np.array([True, True, False, False, True])  # elbow, wrist and tip given
+    x[mask] = truth[mask]
+    x = x.astype(np.float32)
+    lengths = np.linalg.norm(offsets, axis=1)
+    lengths[0] = 0.0
+    old = hold_bone_lengths(x[None], mask[None], sk.parents, lengths)[0]
+    new = hold_bone_lengths(x[None], mask[None], sk.parents, lengths, offsets=offsets)[0]
+    np.testing.assert_array_equal(new[mask], x[mask])
+    assert np.abs(sk.bone_lengths(new) - lengths).max() < 1e-6
+    assert np.abs(sk.bone_lengths(old) - lengths).max() > np.abs(sk.bone_lengths(new) - lengths).max()
+
+
 def test_velocity_continuation_carries_the_last_velocity_on_damped():
     from motionsynth.representation import velocity_continuation
 
@@ -341,3 +475,15 @@ def test_a_damped_base_predicts_better_than_a_held_pose(rep: Representation, cmu
     assert Representation.from_dict(dc_replace(rep, velocity_damping=0.9).to_dict()).velocity_damping == 0.9
     assert Representation.from_dict({k: v for k, v in rep.to_dict().items() if k != "velocity_damping"}
                                     ).velocity_damping == 0.0
+
+
+def test_a_chain_folded_onto_itself_is_solved_on_the_axis():
+    """An elbow whose shoulder and wrist are 3 cm apart with bones of 30 and 25 cm (an arm folded back): the two
+    spheres do not meet, and the elbow goes on their axis at the upper arm's length, not flung past both."""
+    from motionsynth.representation import _solve_nodes
+
+    x = np.array([0.08, 0.02, 0.0]).reshape(1, 3, 1)
+    y = np.stack([np.zeros(3), np.array([0.03, 0.0, 0.0])]).reshape(1, 2, 3, 1)
+    elbow = _solve_nodes(x, y, np.array([0.30, 0.25]).reshape(1, 2, 1))[0, :, 0]
+    assert np.linalg.norm(elbow) == pytest.approx(0.30, abs=1e-9)
+    assert abs(np.linalg.norm(elbow - y[0, 1, :, 0]) - 0.25) < 0.021  # the 2 cm that no point can avoid

@@ -405,10 +405,18 @@ def test_cli_init_from_fine_tunes_under_new_settings(small_root: Path, uninterru
     assert lineage["checkpoint"] == str(source) and lineage["step"] == 6
     assert lineage["config"]["train"]["w_velocity"] == 0.0
     assert json.loads((out / "config.json").read_text())["train"]["w_velocity"] == 5.0
+    # the next link of the chain keeps the settings it comes from without repeating them
+    chained = subprocess.run(cli_train(small_root, tmp_path / "chained", "--steps", "9", "--init-from", str(out)),
+                             env=ENV, capture_output=True, text=True, timeout=600)
+    assert chained.returncode == 0, chained.stdout + chained.stderr
+    settings = next(line for line in chained.stdout.splitlines() if line.startswith(f"settings of {out}: "))
+    assert "the 'cpu' preset on --data cmu with " in settings and "--set train.w_velocity=5.0" in settings
+    assert ckpt.load_record(tmp_path / "chained")["config"]["train"]["w_velocity"] == 5.0
     for extra, words in ((("--init-from", str(source), "--resume"), "--resume and --init-from exclude each other"),
                          (("--resume", "--set", "train.w_speed=1"), "--set does not apply with --resume"),
                          (("--init-from", str(source)), "is at step 6; --steps counts from the first run's step 0"),
-                         (("--init-from", str(source), "--set", "model.widths=(8,16)"), "networks do not fit")):
+                         (("--init-from", str(source), "--set", "model.widths=(8,16)"), "networks do not fit"),
+                         (("--init-from", str(source), "--preset", "paper"), "drop --preset paper")):
         steps = "6" if "--set does not" not in words and "step 6" in words else "8"
         refused = subprocess.run(cli_train(small_root, tmp_path / "refused", "--steps", steps, *extra), env=ENV,
                                  capture_output=True, text=True, timeout=600)

@@ -43,6 +43,10 @@ class SynthesisError(MotionsynthError, ValueError):
     """A request the model cannot serve: wrong skeleton, unknown label, bad mask or length."""
 
 
+class RigError(MotionsynthError, ValueError):
+    """A joint map between a user's rig and a model's skeleton cannot be made or read; names the joint or file."""
+
+
 class EvaluationError(MotionsynthError, ValueError):
     """A protocol cannot run as asked: missing checkpoint or data, or a checkpoint of the wrong kind."""
 

@@ -249,6 +249,15 @@ def topological_order(parents: Sequence[int]) -> list[int]:
     return order
 
 
+def children_of(parents: Sequence[int]) -> list[list[int]]:
+    """The children of every joint of a parent list, in index order."""
+    out: list[list[int]] = [[] for _ in parents]
+    for j, p in enumerate(parents):
+        if p >= 0:
+            out[p].append(j)
+    return out
+
+
 def ancestors(parents: Sequence[int], j: int) -> list[int]:
     """``j``, its parent, its parent's parent, ..., up to its root."""
     chain = [j]

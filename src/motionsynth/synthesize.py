@@ -35,6 +35,7 @@ from motionsynth.masks import MaskSpec, parse_mask, validate_mask
 from motionsynth.model import CVAE, LatentBank
 from motionsynth.motion import Motion
 from motionsynth.representation import Representation, bone_lengths_of, hold_bone_lengths
+from motionsynth.rig import JointMap, describe_mismatch, resolve_joint_map
 from motionsynth.skeleton import Skeleton
 
 #: The checkpoints shipped inside the package (trained by `motionsynth train`, copied by
@@ -97,10 +98,22 @@ class Synthesizer:
         ``{"name": "CC BY-NC 4.0", "commercial_use": False, ...}``; empty when the record does not say."""
         return dict(self.record.get("licence", {}))
 
-    def check_motion(self, motion: Motion | np.ndarray) -> None:
+    def check_motion(self, motion: Motion | np.ndarray, joint_map=None) -> JointMap | None:
         """Raise `SynthesisError` unless the motion is on the model's skeleton (a Motion) or has its shape (an
-        array); the message names both skeletons."""
-        self._positions(motion, resample=False)
+        array); the message names both skeletons. With ``joint_map`` (see `complete`), a Motion on another rig
+        passes when the map can be made (`RigError` otherwise), and the map is returned (None on the model's
+        own skeleton)."""
+        self._positions(motion, resample=False, joint_map=joint_map)
+        return self.joint_map_for(motion, joint_map)
+
+    def joint_map_for(self, motion: Motion | np.ndarray, joint_map) -> JointMap | None:
+        """The `JointMap` of a Motion on another rig than the model's skeleton (``joint_map``: ``"auto"``, a JSON
+        map file, a dict or a map); None for the model's own skeleton or no ``joint_map``."""
+        if joint_map is None or not isinstance(motion, Motion) or motion.skeleton.same_structure(self.skeleton):
+            if joint_map is not None and not isinstance(motion, Motion):
+                raise SynthesisError("joint_map needs a Motion (its skeleton names the rig's joints), not an array")
+            return None
+        return resolve_joint_map(joint_map, motion.skeleton, self.skeleton, where=motion.source or "")
 
     def check_rate(self, rate: str) -> str:
         """``rate`` if it is one of `RATES`, else a `SynthesisError` naming them."""
@@ -122,7 +135,7 @@ class Synthesizer:
     def complete(self, motion: Motion | np.ndarray, mask: np.ndarray | str | MaskSpec,
                  action: str | None = None, style: str | None = None, samples: int = 1, seed: int | None = None,
                  temperature: float = 1.0, progress: Callable[[int, int], None] | None = None,
-                 cancel: threading.Event | None = None, rate: str = "input") -> list[Motion]:
+                 cancel: threading.Event | None = None, rate: str = "input", joint_map=None) -> list[Motion]:
         """Fill the missing entries of a motion.
 
         Args:
@@ -152,16 +165,36 @@ class Synthesizer:
                   frame for an integer ratio), a mask spec is built at that length, a mask array at the input's
                   frames is mapped by nearest frame, and the samples stay at the model's rate with its frame
                   count (what `complete` did before ``rate`` existed).
+            joint_map: for a `Motion` on another humanoid rig than the model's skeleton (`motionsynth.rig`):
+                ``"auto"`` (joints matched by name), the path of a JSON map file ``{"user joint": "model joint" |
+                null}``, a dict of the same, or a `motionsynth.rig.JointMap`. The motion is moved onto the model's
+                skeleton (scaled to its size; model joints without a user joint are missing), completed, and
+                moved back: the samples are on the user's rig (its skeleton, and its BVH layout when it was read
+                from BVH), the given entries of its joints unchanged, its extra joints carried by their nearest
+                mapped joint. A mask array then has the rig's joints, (T, J_rig) or (T,); a mask spec is built on
+                the model's skeleton (an extra joint follows the joint that carries it). ``extras["model_sample"]``
+                holds each sample on the model's skeleton, ``extras["joint_map"]`` the map used.
         Returns:
             K motions of the input's length at the returned rate (see ``rate``), given entries equal to the input's.
             Samples of a motion read from BVH carry its layout (``extras["bvh_hierarchy"]``, at either rate), so
             that `formats.bvh.write_bvh` writes them on the input's own skeleton; their bones that no given
             frame measures take the file's lengths.
         Raises:
-            SynthesisError: a motion on another skeleton, labels the checkpoint does not know, a bad ``samples``,
-                ``seed`` or ``rate``; `MaskError` for a mask that does not fit.
+            SynthesisError: a motion on another skeleton (without ``joint_map``), labels the checkpoint does not
+                know, a bad ``samples``, ``seed`` or ``rate``; `MaskError` for a mask that does not fit; `RigError`
+                for a joint map that cannot be made or read.
         """
         self.check_rate(rate)
+        jm = self.joint_map_for(motion, joint_map)
+        if jm is not None:
+            return self._complete_on_rig(jm, motion, mask, action, style, samples, seed, temperature, progress,
+                                         cancel, rate)
+        return self._complete(motion, mask, action, style, samples, seed, temperature, progress, cancel, rate)
+
+    def _complete(self, motion: Motion | np.ndarray, mask, action, style, samples, seed, temperature, progress,
+                  cancel, rate, rest: np.ndarray | None = None) -> list[Motion]:
+        """`complete` on the model's skeleton; ``rest``: the bone lengths no given frame measures (default the
+        input file's, else the skeleton's)."""
         positions, source_labels = self._positions(motion, resample=rate == "model")
         T = positions.shape[0]
         retime = _Retime.between(motion, self.fps) if rate == "input" and isinstance(motion, Motion) else None
@@ -183,17 +216,20 @@ class Synthesizer:
         hierarchy = _bvh_hierarchy(motion)
         # Bones no given frame measures take the input file's rest lengths (its OFFSETs, what a BVH of the sample
         # is written with), else the model skeleton's.
-        rest = motion.skeleton.rest_bone_lengths if hierarchy is not None else None
+        if rest is None:
+            rest = motion.skeleton.rest_bone_lengths if hierarchy is not None else None
+        # ... and its rest arrangement (the directions of its OFFSETs), which the samples' sibling sets keep
+        offsets = motion.skeleton.offsets if hierarchy is not None else None
         if retime is None:
             out = self._windowed(positions, mask, act, sty, int(samples), seed, temperature, progress, cancel,
-                                 rest=rest)
+                                 rest=rest, offsets=offsets)
             fps = self.fps
         else:
             model_positions, model_mask = retime.to_model(positions, mask)
             out = self._windowed(model_positions, model_mask, act, sty, int(samples), seed, temperature, progress,
-                                 cancel, rest=rest)
+                                 cancel, rest=rest, offsets=offsets)
             out = np.where(mask[None, ..., None], positions[None], retime.to_input(out)).astype(np.float32)
-            out = self._rehold_partial_frames(out, positions, mask, rest)
+            out = self._rehold_partial_frames(out, positions, mask, rest, offsets, interpolated=retime.up[2] > 0)
             fps = motion.fps
         labels = {k: v for k, v in source_labels.items() if k not in ("action", "style")}
         if action:
@@ -204,13 +240,47 @@ class Synthesizer:
         return [Motion(o, self.skeleton, fps, labels=dict(labels), source=None, format="motionsynth",
                        extras={"mask": mask.copy(), "sample": k, "seed": seed, **extras}) for k, o in enumerate(out)]
 
+    def _complete_on_rig(self, jm: JointMap, motion: Motion, mask, action, style, samples, seed, temperature,
+                         progress, cancel, rate) -> list[Motion]:
+        """`complete` of a motion on another rig through a joint map (see ``joint_map`` there)."""
+        if motion.num_frames < 1:
+            raise SynthesisError(f"motion{' from ' + motion.source if motion.source else ''} has no frames")
+        user = motion
+        if rate == "model" and abs(motion.fps - self.fps) > 1e-6:  # then everything runs at the model's rate
+            if not isinstance(mask, (str, MaskSpec)):
+                mask = self._resample_mask(mask, motion, motion.resample(self.fps).num_frames)
+            user = motion.resample(self.fps)
+        T, Ju = user.num_frames, user.num_joints
+        if isinstance(mask, (str, MaskSpec)):
+            model_mask = parse_mask(mask, T, self.skeleton, rng=seed) & jm.available[None]
+            user_mask = jm.user_mask(model_mask)
+        else:
+            user_mask = validate_mask(mask, T, Ju, name=f"mask (on the rig's {Ju} joints)")
+        given = user_mask[..., None]
+        if not np.isfinite(np.where(given, user.positions, 0.0)).all():
+            t = int(np.argwhere(~np.isfinite(np.where(given, user.positions, 0.0)))[0, 0])
+            raise SynthesisError(f"given entries hold NaN or infinite values (first at frame {t})")
+        fit = jm.fit(user.positions, user_mask)
+        model_positions, model_mask = fit.to_model(user.positions, user_mask)
+        on_model = Motion(model_positions, self.skeleton, user.fps, labels=dict(user.labels), source=user.source)
+        out = self._complete(on_model, model_mask, action, style, samples, seed, temperature, progress, cancel,
+                             "input", rest=fit.rest_lengths())
+        back = fit.to_user(np.stack([o.positions for o in out]), user.positions, user_mask)
+        hierarchy = _bvh_hierarchy(user)
+        extras = {"bvh_hierarchy": hierarchy} if hierarchy is not None else {}
+        pairs = jm.to_dict(extras=False)
+        return [Motion(b, user.skeleton, user.fps, labels=dict(o.labels), source=None, format="motionsynth",
+                       extras={"mask": user_mask.copy(), "sample": o.extras["sample"], "seed": seed,
+                               "joint_map": pairs, "rig_scale": fit.scale, "model_sample": o, **extras})
+                for o, b in zip(out, back)]
+
     # ------------------------------------------------------------------ thin forms
     # Frame arguments (``frames``, ``start``, ``gap``, ``every``, ...) count the frames of the timeline that
     # ``rate`` (a keyword passed on to `complete`) names: the input motion's own by default, else the model's.
     def predict(self, motion: Motion | np.ndarray, frames: int, samples: int = 1, seed: int | None = None,
                 backward: bool = False, **kw) -> list[Motion]:
         """Continue a clip by ``frames`` frames (or precede it, with ``backward=True``)."""
-        positions, _ = self._positions(motion, resample=self._resamples(kw))
+        positions, _ = self._positions(motion, resample=self._resamples(kw), joint_map=kw.get("joint_map"))
         T = positions.shape[0]
         if isinstance(frames, bool) or not isinstance(frames, (int, np.integer)) or frames < 1:
             raise SynthesisError(f"frames={frames!r}: the number of frames to predict must be a whole number >= 1")
@@ -228,7 +298,7 @@ class Synthesizer:
     def inbetween(self, motion: Motion | np.ndarray, start: int, gap: int, samples: int = 1,
                   seed: int | None = None, **kw) -> list[Motion]:
         """Re-synthesise frames ``start .. start+gap-1`` of a clip from the frames around them."""
-        positions, _ = self._positions(motion, resample=self._resamples(kw))
+        positions, _ = self._positions(motion, resample=self._resamples(kw), joint_map=kw.get("joint_map"))
         mask = np.ones(positions.shape[:2], bool)
         if not (0 < start and start + gap <= positions.shape[0] and gap > 0):
             raise SynthesisError(f"gap {start}..{start + gap - 1} must lie inside the clip of {positions.shape[0]} "
@@ -241,8 +311,8 @@ class Synthesizer:
         """Keep only key frames (every k-th, or the frames listed) and synthesise the rest."""
         from motionsynth.masks import keyframe_mask
 
-        positions, _ = self._positions(motion, resample=self._resamples(kw))
-        mask = keyframe_mask(positions.shape[0], self.skeleton.num_joints, every=every, frames=frames)
+        positions, _ = self._positions(motion, resample=self._resamples(kw), joint_map=kw.get("joint_map"))
+        mask = keyframe_mask(positions.shape[0], positions.shape[1], every=every, frames=frames)
         return self.complete(motion, mask, samples=samples, seed=seed, **kw)
 
     def repair_joints(self, motion: Motion | np.ndarray, joints: Sequence[str | int], frames: slice | None = None,
@@ -250,9 +320,21 @@ class Synthesizer:
         """Re-synthesise body parts or joints (names such as ``"left_arm"``) over a frame range (default all)."""
         from motionsynth.masks import joints_mask
 
-        positions, _ = self._positions(motion, resample=self._resamples(kw))
-        idx = sorted({j for name in joints for j in (self.skeleton.part(name) if isinstance(name, str) else [name])})
-        mask = joints_mask(positions.shape[0], self.skeleton.num_joints, idx, frames)
+        positions, _ = self._positions(motion, resample=self._resamples(kw), joint_map=kw.get("joint_map"))
+        jm = self.joint_map_for(motion, kw.get("joint_map"))
+        if jm is None:
+            idx = sorted({j for name in joints for j in (self.skeleton.part(name) if isinstance(name, str)
+                                                          else [name])})
+        else:  # body parts and model joints by the model's names (and what they carry), rig joints by the rig's
+            idx = sorted({j for name in joints for j in
+                          (jm.user_joints_of(self.skeleton.part(name)) if isinstance(name, str) and
+                           (name in self.skeleton.parts or name in self.skeleton.joint_names)
+                           else [motion.skeleton.index(name)])})
+            if not idx:
+                raise SynthesisError(f"repair_joints: the rig has no joint for {', '.join(map(str, joints))} "
+                                     f"(the joint map leaves out {', '.join(jm.missing) or 'none of the model joints'}"
+                                     "); name the rig's own joints instead")
+        mask = joints_mask(positions.shape[0], positions.shape[1], idx, frames)
         return self.complete(motion, mask, samples=samples, seed=seed, **kw)
 
     def generate(self, action: str | None = None, style: str | None = None, frames: int | None = None,
@@ -337,16 +419,22 @@ class Synthesizer:
         """Whether a thin form's ``**kw`` asks for results at the model's rate (frame arguments at its frames)."""
         return self.check_rate(kw.get("rate", "input")) == "model"
 
-    def _positions(self, motion: Motion | np.ndarray, resample: bool = True) -> tuple[np.ndarray, dict[str, str]]:
+    def _positions(self, motion: Motion | np.ndarray, resample: bool = True, joint_map=None
+                   ) -> tuple[np.ndarray, dict[str, str]]:
         """A motion's positions (resampled to the model's rate if ``resample``) and labels, after checking its
-        skeleton (or an array's shape)."""
+        skeleton (or an array's shape; with ``joint_map``, a Motion on any rig passes: the map is checked where
+        it is made)."""
         if isinstance(motion, Motion):
-            if not motion.skeleton.same_structure(self.skeleton):
+            if not motion.skeleton.same_structure(self.skeleton) and joint_map is None:
                 raise SynthesisError(
                     f"this checkpoint wants skeleton {self.skeleton.name!r} ({self.skeleton.num_joints} joints: "
                     f"{', '.join(self.skeleton.joint_names[:6])}, ...), but the motion"
                     f"{' from ' + motion.source if motion.source else ''} is on {motion.skeleton.name!r} "
-                    f"({motion.skeleton.num_joints} joints); use a checkpoint trained on that skeleton")
+                    f"({motion.skeleton.num_joints} joints); {describe_mismatch(motion.skeleton, self.skeleton)}; "
+                    "for a humanoid rig pass joint_map='auto' (command line: --joint-map auto) to map its joints "
+                    "onto the model's by name, or a JSON map file {\"your joint\": \"model joint\"} "
+                    "(motionsynth joint-map INPUT --out map.json writes the automatic one to edit); else use a "
+                    "checkpoint trained on that skeleton")
             if motion.num_frames < 1:
                 raise SynthesisError(f"motion{' from ' + motion.source if motion.source else ''} has no frames")
             if resample and abs(motion.fps - self.fps) > 1e-6:
@@ -442,8 +530,8 @@ class Synthesizer:
 
     @torch.no_grad()
     def _windowed(self, positions: np.ndarray, mask: np.ndarray, action: int, style: int, K: int,
-                  seed: int | None, temperature: float, progress, cancel, rest: np.ndarray | None = None
-                  ) -> np.ndarray:
+                  seed: int | None, temperature: float, progress, cancel, rest: np.ndarray | None = None,
+                  offsets: np.ndarray | None = None) -> np.ndarray:
         W, T, J, M = self.window, positions.shape[0], self.skeleton.num_joints, self.margin_frames
         lead, trail, starts = self._plan(mask)
         T_pad = lead + T + trail
@@ -491,36 +579,42 @@ class Synthesizer:
                 progress(i + 1, len(starts))
         out = out[:, lead:lead + T]
         return self._keep_bones(np.where(mask[None, ..., None], positions[None], out).astype(np.float32),
-                                positions, mask, rest)
+                                positions, mask, rest, offsets)
 
     def _keep_bones(self, samples: np.ndarray, positions: np.ndarray, mask: np.ndarray,
-                    rest: np.ndarray | None = None) -> np.ndarray:
+                    rest: np.ndarray | None = None, offsets: np.ndarray | None = None) -> np.ndarray:
         """(K, T, J, 3) samples of one (T, J, 3) request, or (B, K, T, J, 3) of B (B, T, J, 3) requests, with
         their bones held (see ``keep_bones``); given entries kept. ``rest``: the (J,) lengths of bones that no
-        given frame measures (default the skeleton's)."""
+        given frame measures, ``offsets`` the (J, 3) rest offsets whose arrangement sibling sets keep (default
+        the skeleton's)."""
         if not self.keep_bones:
             return samples
         parents = self.skeleton.parents
         rest = self.skeleton.rest_bone_lengths if rest is None else rest
+        offsets = self.skeleton.offsets if offsets is None else offsets
         if positions.ndim == 3:
-            return hold_bone_lengths(samples, mask, parents, bone_lengths_of(positions, mask, parents, rest))
+            return hold_bone_lengths(samples, mask, parents, bone_lengths_of(positions, mask, parents, rest),
+                                     offsets=offsets)
         lengths = np.stack([bone_lengths_of(p, m, parents, rest) for p, m in zip(positions, mask)])  # (B, J)
-        return hold_bone_lengths(samples, mask[:, None], parents, lengths)
+        return hold_bone_lengths(samples, mask[:, None], parents, lengths, offsets=offsets)
 
     def _rehold_partial_frames(self, samples: np.ndarray, positions: np.ndarray, mask: np.ndarray,
-                               rest: np.ndarray | None) -> np.ndarray:
+                               rest: np.ndarray | None, offsets: np.ndarray | None,
+                               interpolated: np.ndarray) -> np.ndarray:
         """Bones held again (see ``keep_bones``) on the input frames of a resampled request that are partly
         given: there the given joints are the input's own while their synthesised neighbours are interpolated
         between model frames that may not have seen them (at 120 Hz, a joint given on an odd frame only), so
-        the bones between the two can be far from their length. Wholly given or wholly synthesised frames are
-        left as the resampling made them."""
-        rows = np.flatnonzero(mask.any(axis=1) & ~mask.all(axis=1))
+        the bones between the two can be far from their length; and on wholly synthesised ones that lie between
+        model frames (``interpolated``, (T,)): their bones shorten a little, and a BVH of the sample would miss
+        them. Wholly given frames, and synthesised ones that are a model frame, are left as they are."""
+        rows = np.flatnonzero(~mask.all(axis=1) & (mask.any(axis=1) | interpolated))
         if not self.keep_bones or not len(rows):
             return samples
         parents = self.skeleton.parents
         lengths = bone_lengths_of(positions, mask, parents, self.skeleton.rest_bone_lengths if rest is None else rest)
         samples = samples.copy()
-        samples[:, rows] = hold_bone_lengths(samples[:, rows], mask[rows], parents, lengths)
+        samples[:, rows] = hold_bone_lengths(samples[:, rows], mask[rows], parents, lengths,
+                                             offsets=self.skeleton.offsets if offsets is None else offsets)
         return samples
 
     def _bank_prior(self, known: np.ndarray, K: int, action: int, style: int,

@@ -1,9 +1,10 @@
 """Blender's own BVH importer reads what motionsynth writes (issue #15 item 6).
 
-BVH files written by `write_bvh` (a Bandai-Namco completion on the input's hierarchy, a CMU clip and a CMU-model
-sample on the skeleton ``cmu38``) are imported by ``bpy.ops.import_anim.bvh`` in a background Blender
-(tests/formats/blender_bvh_heads.py); every joint's world head position at every frame is compared with
-motionsynth's reader and with the positions the file was written from: within 1 mm. `.ci/run` installs Debian's
+BVH files written by `write_bvh` (a Bandai-Namco completion on the input's hierarchy, a Bandai-model generation on
+the model's skeleton ``bandai21``, a CMU clip and two CMU-model samples, one of a random 50 % mask, on ``cmu38``)
+are imported by ``bpy.ops.import_anim.bvh`` in a background Blender (tests/formats/blender_bvh_heads.py); every
+joint's world head position at every frame is compared with motionsynth's reader and with the positions the file
+was written from: within 1 mm. `.ci/run` installs Debian's
 ``blender``; without it the test is skipped, saying so.
 """
 
@@ -51,15 +52,21 @@ def test_blender_imports_our_bvh_files_where_we_put_them(tmp_path, data_root):
     cmu = read_cmu_expmap(data_root / CMU_WALK)[1:121]
     written.append((write_bvh_report(cmu, tmp_path / "cmu_clip.bvh"), cmu))
     if (SHIPPED["bandai"] / "model.safetensors").is_file():
+        bandai = load("bandai")
         clip = read_bvh(data_root / BANDAI_CLIP)[:64]
-        sample = load("bandai").complete(clip, "inbetween:10:30", action="walk", style="elderly", seed=0)[0]
+        sample = bandai.complete(clip, "inbetween:10:30", action="walk", style="elderly", seed=0)[0]
         written.append((write_bvh_report(sample, tmp_path / "bandai_sample.bvh"), sample))
+        # generated: the model's own layout, rotations only below the root (issue #15: 74-103 mm before)
+        generated = bandai.generate(action="walk", seconds=5.0, seed=0)[0]
+        written.append((write_bvh_report(generated, tmp_path / "bandai_generated.bvh"), generated))
     if (SHIPPED["cmu"] / "model.safetensors").is_file():
         synth = load("cmu")
-        sample = synth.complete(cmu.resample(synth.fps), "inbetween:10:30", action="walking", seed=0)[0]
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", BVHFitWarning)  # its residual is checked below, whatever it is
-            written.append((write_bvh_report(sample, tmp_path / "cmu_sample.bvh"), sample))
+        for spec in ("inbetween:10:30", "random:0.5:seed=1"):  # random 50 %: 3.6 mm before
+            sample = synth.complete(cmu.resample(synth.fps), spec, action="walking", seed=0)[0]
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", BVHFitWarning)  # its residual is checked below, whatever it is
+                written.append((write_bvh_report(sample, tmp_path / f"cmu_sample_{spec.split(':')[0]}.bvh"),
+                                sample))
 
     record = blender_heads([r.path for r, _ in written], tmp_path / "heads.json")
     print(f"Blender {record['blender']} (Python {record['python']}); its importer's 'rU' patched: "
@@ -79,5 +86,4 @@ def test_blender_imports_our_bvh_files_where_we_put_them(tmp_path, data_root):
               f"{report.summary()}")
         assert reader.max() <= 0.01 * MM  # two readers of one file
         assert written_from.max() == pytest.approx(report.residual_max, abs=0.01 * MM)
-        if report.ok:
-            assert written_from.max() <= 1 * MM
+        assert written_from.max() <= 1 * MM  # every sample: the BVH and the positions agree to 1 mm

@@ -124,6 +124,25 @@ def test_a_bandai_completion_comes_back_on_the_inputs_skeleton(tmp_path, data_ro
         assert np.array_equal(sample.positions[mask], bandai_clip.positions[mask])
         if k == 0:
             _assert_bvhio_reads(report.path, sample, frames=(0, 20, sample.num_frames - 1))
+        # the sample is a pose of the rigid skeleton: rotations alone carry it, on the input's layout with
+        # `rigid=True` and on the model's own (no position channels below the root)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", BVHFitWarning)
+            rigid = write_bvh_report(sample, tmp_path / f"rigid_{k}.bvh", rigid=True)
+            own = write_bvh_report(_on_its_own_skeleton(sample), tmp_path / f"own_{k}.bvh")
+        assert rigid.residual_max <= 1 * MM and own.residual_max <= 1 * MM, (rigid.summary(), own.summary())
+        assert _translated(own.path) == ["Hips"]
+
+
+def _on_its_own_skeleton(sample: Motion) -> Motion:
+    """The sample without the input's BVH layout: written on the model's skeleton."""
+    extras = {k: v for k, v in sample.extras.items() if k != "bvh_hierarchy"}
+    return Motion(sample.positions, sample.skeleton, sample.fps, labels=dict(sample.labels), extras=extras)
+
+
+def _translated(path: Path) -> list[str]:
+    """The joints of a BVH file that have position channels."""
+    return [n for _, n, _, _, ch in header(path)[0] if any(c.endswith("position") for c in ch)]
 
 
 def _assert_bvhio_reads(path: Path, motion: Motion, frames) -> None:
@@ -163,11 +182,10 @@ def test_predict_carries_the_inputs_layout_and_a_rigid_file_reports_its_residual
     lines = rigid.path.read_text().splitlines()
     first = np.array(lines[lines.index("MOTION") + 3].split(), float)
     np.testing.assert_allclose(first[12:15], header(rigid.path)[0][2][3], atol=1e-6)  # Spine's channels = OFFSET
-    if rigid.ok:
-        assert not [w for w in caught if issubclass(w.category, BVHFitWarning)]
-    else:
-        assert [w for w in caught if issubclass(w.category, BVHFitWarning) and str(path) in str(w.message)]
-        assert "do not keep their rest arrangement" in rigid.warning()
+    # the synthesised joints keep the rest arrangement of every sibling set (the projection's rigid finish):
+    # the rotations alone reproduce the sample, and nothing is warned about
+    assert rigid.ok and err.max() <= 1 * MM, rigid.summary()
+    assert not [w for w in caught if issubclass(w.category, BVHFitWarning)] and path.is_file()
 
 
 @shipped("bandai")
@@ -211,24 +229,56 @@ def test_a_cmu_motion_round_trips_on_its_own_skeleton(tmp_path, data_root):
     assert moving == ["hips"]  # no translation channels on the hands, lfoot or the toe sites
 
 
+@pytest.fixture(scope="module")
+def cmu_model():
+    return load("cmu")
+
+
 @shipped("cmu")
-def test_a_cmu_completion_reads_back_for_the_cmu_model(tmp_path, data_root):
-    """A sample of the shipped CMU model: its BVH reads back on the model's skeleton (the model takes it), with
-    rotations only below the root, and the residual reported is what a reader finds."""
-    synth = load("cmu")
-    clip = read_cmu_expmap(data_root / CMU_WALK)[1:161].resample(synth.fps)
-    sample = synth.complete(clip, "inbetween:10:30", action="walking", samples=1, seed=0)[0]
-    assert "bvh_hierarchy" not in sample.extras
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", BVHFitWarning)
-        report = write_bvh_report(sample, tmp_path / "sample.bvh")
-    back = read_bvh(report.path)
-    synth.check_motion(back)
-    assert back.skeleton.name == "cmu38" and back.labels == {"action": "walking"}
-    err = distance(back, sample)
-    assert report.residual_max == pytest.approx(err.max(), abs=1e-6)
-    assert report.residual_max <= 5 * MM  # README: about 0.5 mm for this request
-    assert [n for _, n, _, _, ch in header(report.path)[0] if any(c.endswith("position") for c in ch)] == ["hips"]
+@pytest.mark.parametrize("spec", ["inbetween:10:30", "predict:24", "random:0.5:seed=1", "keyframes:8",
+                                  "joints:left_arm"])
+@pytest.mark.parametrize("fps", [60, 120])
+def test_a_cmu_completion_reads_back_for_the_cmu_model(tmp_path, data_root, cmu_model, spec, fps):
+    """Samples of the shipped CMU model (CMU ``walking_1`` at the model's 60 fps and at its own 120 Hz): their
+    BVH reads back on the model's skeleton (the model takes it), with rotations only below the root, within
+    1 mm of the sample (issue #15: the projection's rigid finish; 0.5-3.6 mm before), and the residual reported
+    is what a reader finds."""
+    synth = cmu_model
+    clip = read_cmu_expmap(data_root / CMU_WALK)[1:161]
+    clip = clip.resample(synth.fps) if fps == 60 else clip
+    for k, sample in enumerate(synth.complete(clip, spec, action="walking", samples=2, seed=0)):
+        assert "bvh_hierarchy" not in sample.extras
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", BVHFitWarning)
+            report = write_bvh_report(sample, tmp_path / f"sample_{k}.bvh")
+        back = read_bvh(report.path)
+        synth.check_motion(back)
+        assert back.skeleton.name == "cmu38" and back.labels == {"action": "walking"}
+        err = distance(back, sample)
+        assert report.residual_max == pytest.approx(err.max(), abs=1e-6)
+        assert report.residual_max <= 1 * MM, report.summary()
+        assert _translated(report.path) == ["hips"]
+        mask = sample.extras["mask"]
+        assert np.array_equal(sample.positions[mask], clip.positions[mask])  # given entries bit-exact
+
+
+@pytest.mark.parametrize("name,action,root", [("bandai", "walk", "Hips"), ("cmu", "walking", "hips")])
+def test_generated_walking_is_a_pose_of_the_models_skeleton(tmp_path, name, action, root):
+    """5 s of walking generated by each shipped model (nothing given, so the model's own layout: position
+    channels on the root only): the BVH lands within 1 mm of every sample (issue #15 measured 74-103 mm for
+    ``bandai``, whose hips and chest carry three bones each, and 0.8-3.1 mm for ``cmu`` before the projection's
+    rigid finish)."""
+    if not (SHIPPED[name] / "model.safetensors").is_file():
+        pytest.skip(f"the shipped {name!r} checkpoint is missing")
+    synth = load(name)
+    for k, sample in enumerate(synth.generate(action=action, seconds=5.0, samples=2, seed=0)):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", BVHFitWarning)
+            report = write_bvh_report(sample, tmp_path / f"gen_{k}.bvh")
+        assert report.layout == "skeleton" and report.residual_max <= 1 * MM, report.summary()
+        assert _translated(report.path) == [root]
+        back = read_bvh(report.path)
+        assert distance(back, sample).max() == pytest.approx(report.residual_max, abs=1e-6)
 
 
 # ---------------------------------------------------------------------------------------------- the writer

@@ -93,8 +93,28 @@ def register(subparsers) -> None:
     p.add_argument("--action", default=None, metavar="A",
                    help="action label (default: the input's own label, when the checkpoint knows it)")
     p.add_argument("--format", default=None, metavar="FMT", help="input format (default: detected)")
+    p.add_argument("--joint-map", default=None, metavar="auto|FILE",
+                   help="for a motion on another humanoid rig than the model's skeleton: 'auto' maps its joints "
+                        "onto the model's by name, FILE is a JSON map {\"your joint\": \"model joint\" | null} "
+                        "(motionsynth joint-map writes the automatic one to edit); the samples come back on your "
+                        "rig (its joints, names and BVH layout)")
     _common(p)
     p.set_defaults(handler=run_complete)
+
+    j = subparsers.add_parser(
+        "joint-map", formatter_class=fmt,
+        help="show (and write, to edit) how a motion's rig maps onto a model's skeleton",
+        description="Map the joints of a motion on another humanoid rig onto a model's skeleton, by name (or check "
+                    "a map file), print the pairs, the extra joints (carried along by their nearest mapped joint) "
+                    "and the model joints the rig lacks (synthesised), and write the map as JSON "
+                    "{\"your joint\": \"model joint\" | null} for editing; pass it to complete --joint-map FILE.")
+    j.add_argument("input", help="motion file (.bvh, .npz, ...)")
+    j.add_argument("--checkpoint", default=None, metavar="C",
+                   help="a shipped model (cmu, bandai) or a checkpoint / run folder (default: cmu)")
+    j.add_argument("--map", default=None, metavar="FILE", help="check this map file instead of the automatic map")
+    j.add_argument("--out", default=None, metavar="FILE", help="write the map here (JSON)")
+    j.add_argument("--format", default=None, metavar="FMT", help="input format (default: detected)")
+    j.set_defaults(handler=run_joint_map)
 
     g = subparsers.add_parser(
         "generate", formatter_class=fmt,
@@ -284,7 +304,12 @@ def run_complete(args: argparse.Namespace) -> int:
 
     motion = load(args.input, format=args.format)
     stored_mask = motion.extras.get("mask")
-    synth.check_motion(motion)  # a motion on another skeleton is refused before anything else
+    # a motion on another skeleton is refused before anything else (unless --joint-map maps it)
+    joint_map = synth.check_motion(motion, joint_map=args.joint_map)
+    if joint_map is not None:
+        print(joint_map.summary())
+        for note in joint_map.notes:
+            print(f"note: {note}")
     input_fps = motion.fps
     rate = "model" if args.model_rate else "input"
     note = rate_note = ""
@@ -315,6 +340,8 @@ def run_complete(args: argparse.Namespace) -> int:
     if args.mask is not None:
         spec = MaskSpec.parse(args.mask)
         mask = spec.build(T, synth.skeleton, rng=args.seed)
+        if joint_map is not None:  # built on the model's joints; the rig's follow them
+            mask = joint_map.user_mask(mask & joint_map.available[None])
         if args.extend:
             mask[T - args.extend:] = False  # appended frames are never given
     elif stored_mask is not None:
@@ -331,21 +358,50 @@ def run_complete(args: argparse.Namespace) -> int:
         style = motion.labels["style"]
     synth.check_labels(action, style)
     print(f"input {args.input}: {T} frames at {motion.fps:g} fps{note}; mask {spec or 'from the file'}: "
-          f"{describe_mask(mask, synth.skeleton)}; action {action or '(none)'}"
+          f"{describe_mask(mask, synth.skeleton if joint_map is None else motion.skeleton)}; action {action or '(none)'}"
           + (f", style {style}" if style else ""))
     if rate_note:
         print(rate_note)
     samples, seconds = synthesize_with_bar(synth.complete, args.quiet, "synthesising", motion, mask,
                                            action=action, style=style, samples=args.samples, seed=args.seed,
-                                           temperature=args.temperature, rate=rate)
+                                           temperature=args.temperature, rate=rate, joint_map=joint_map)
     written = write_samples(out_dir, samples, mask, args.bvh,
                             {"input": str(args.input), "mask": str(spec) if spec else None, "seed": args.seed,
                              "action": action, "style": style, "checkpoint": args.checkpoint or "cmu",
-                             "input_fps": input_fps, "model_fps": synth.fps, "rate": rate})
+                             "input_fps": input_fps, "model_fps": synth.fps, "rate": rate,
+                             **({"joint_map": joint_map.to_dict(extras=False)} if joint_map is not None else {})})
     caption = f"{Path(args.input).name}  {spec or 'stored mask'}  action {action or '-'}"
     written += draw_samples(out_dir, samples, mask, args.render, args.size, reference=motion,
                             reference_title="input (colour: original)", caption=caption, quiet=args.quiet)
     _report(samples, seconds, written)
+    return 0
+
+
+# ---------------------------------------------------------------------------------------------- joint-map
+def run_joint_map(args: argparse.Namespace) -> int:
+    from motionsynth import synthesize
+    from motionsynth.formats import load
+    from motionsynth.rig import auto_joint_map, joint_map_from_dict, load_joint_map_file
+
+    synth = synthesize.load(args.checkpoint)
+    motion = load(args.input, format=args.format)
+    model = synth.skeleton
+    if args.map:
+        jm = joint_map_from_dict(load_joint_map_file(args.map), motion.skeleton, model, source=args.map)
+    else:
+        jm = auto_joint_map(motion.skeleton, model, where=str(args.input), strict=False)
+    print(f"{args.input}: {motion.skeleton.num_joints} joints; {describe_checkpoint(synth, args.checkpoint)}")
+    print(jm.summary())
+    width = max(len(n) for n in motion.skeleton.joint_names)
+    for name, target in jm.to_dict().items():
+        carried = "" if target is not None else (
+            f"(extra: carried by {motion.skeleton.joint_names[jm.anchor[motion.skeleton.index(name)]]})"
+            if jm.anchor[motion.skeleton.index(name)] >= 0 else "(extra: nothing mapped near it)")
+        print(f"  {name:<{width}}  ->  {target if target is not None else carried}")
+    for note in jm.notes:
+        print(f"note: {note}")
+    if args.out:
+        print(f"wrote {jm.save(args.out)}")
     return 0
 
 

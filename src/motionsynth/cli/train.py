@@ -11,13 +11,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("train", help="train the CVAE (checkpoints resume exactly; torchrun for several processes)",
                        description="Train the unified CVAE. Under `torchrun --nproc-per-node N -m motionsynth train "
                                    "...` it trains with DistributedDataParallel, rank 0 writing checkpoints.")
-    p.add_argument("--data", default="cmu",
-                   help="cmu | bandai | h36m | h36m-mao | h36m-dlow | amass[:DIR] | bvh:DIR | npz:DIR (default: cmu)")
+    p.add_argument("--data", default=None,
+                   help="cmu | bandai | h36m | h36m-mao | h36m-dlow | amass[:DIR] | bvh:DIR | npz:DIR (default: cmu, "
+                        "or with --init-from the checkpoint's)")
     add_data_root(p)
     p.add_argument("--body-model", default=None, metavar="PATH",
                    help="--data amass: your SMPL-H (or SMPL-X) model.npz, or the folder of male/, female/, "
                         "neutral/model.npz; recorded with the run")
-    p.add_argument("--preset", default="cpu", choices=["cpu", "paper"], help="model and optimiser sizes")
+    p.add_argument("--preset", default=None, choices=["cpu", "paper"],
+                   help="model and optimiser sizes (default: cpu, or with --init-from the checkpoint's settings)")
     p.add_argument("--steps", type=int, default=None, help="total training steps (default: the preset's)")
     p.add_argument("--batch-size", type=int, default=None)
     p.add_argument("--lr", type=float, default=None)
@@ -34,13 +36,15 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "--set model.use_attention=false; see motionsynth/config.py for the fields")
     p.add_argument("--minutes", type=float, default=None,
                    help="time budget: stop (with a validated checkpoint) after this many minutes of training")
-    p.add_argument("--bf16", action="store_true", help="bf16 mixed precision (GPUs, and CPUs with bf16 units)")
+    p.add_argument("--bf16", action="store_true", default=None,
+                   help="bf16 mixed precision (GPUs, and CPUs with bf16 units)")
     p.add_argument("--device", default=None, help="cpu, cuda, cuda:1 (default: cuda when available)")
     p.add_argument("--out", required=True, metavar="RUN_DIR", help="run folder: checkpoints, logs, TensorBoard")
     p.add_argument("--resume", action="store_true", help="continue the run in RUN_DIR from its latest checkpoint")
     p.add_argument("--init-from", default=None, metavar="CHECKPOINT",
                    help="fine-tune: start a new run in RUN_DIR from this training checkpoint's networks, optimiser "
-                        "and step, under this command's settings (--steps counts from step 0 of the first run)")
+                        "and step, under its own settings (data, preset, every --set of its chain) with this "
+                        "command's options on top (--steps counts from step 0 of the first run)")
     p.set_defaults(handler=run)
 
     v = sub.add_parser("validate", help="the training validation (missing-entry MPJPE vs baselines) of a checkpoint")
@@ -52,11 +56,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from motionsynth.config import preset, with_overrides
+    from motionsynth.config import with_overrides
     from motionsynth.train import train
 
-    cfg = preset(args.preset)
-    cfg.data = _data_spec(args.data, args.body_model)
+    cfg = _base_config(args)
     cfg = with_overrides(cfg, steps=args.steps, batch_size=args.batch_size, lr=args.lr, seed=args.seed,
                          val_every=args.val_every, checkpoint_every=args.checkpoint_every,
                          keep_checkpoints=args.keep_checkpoints)
@@ -64,9 +67,12 @@ def run(args: argparse.Namespace) -> int:
         cfg.train.two_branch = False
     if args.no_adversarial:
         cfg.train.w_adversarial = 0.0
-    cfg.model.use_aam = not args.no_aam
-    cfg.model.use_attention = not args.no_attention
-    cfg.train.bf16 = args.bf16
+    if args.no_aam:
+        cfg.model.use_aam = False
+    if args.no_attention:
+        cfg.model.use_attention = False
+    if args.bf16:
+        cfg.train.bf16 = True
     from motionsynth.config import set_option
 
     for assignment in args.set:
@@ -86,6 +92,62 @@ def run(args: argparse.Namespace) -> int:
                     init_from=args.init_from, budget_s=None if args.minutes is None else 60.0 * args.minutes)
     print(f"finished at step {trainer.step}; checkpoint in {args.out}")
     return 0
+
+
+def _base_config(args: argparse.Namespace):
+    """The preset's settings, or with ``--init-from`` the checkpoint's own (so that a chain of runs keeps its
+    representation and losses without repeating every ``--set``); the command's options go on top."""
+    from motionsynth.config import Config, preset
+
+    if args.init_from is None or args.resume:
+        cfg = preset(args.preset or "cpu")
+        cfg.data = _data_spec(args.data or "cmu", args.body_model)
+        return cfg
+    from motionsynth import checkpoint as ckpt
+
+    try:
+        saved = ckpt.load_record(args.init_from)
+    except ckpt.CheckpointError as e:
+        raise CLIError(f"--init-from {args.init_from}: {e}") from None
+    if not isinstance(saved.get("config"), dict):
+        raise CLIError(f"--init-from {args.init_from}: its record holds no training settings ('config')")
+    cfg = Config.from_dict(saved["config"])
+    if args.preset is not None and args.preset != cfg.preset:
+        raise CLIError(f"--init-from {args.init_from} was trained with the {cfg.preset!r} preset's sizes; "
+                       f"--init-from continues under its settings, so drop --preset {args.preset}")
+    if args.data is not None:
+        cfg.data = _data_spec(args.data, args.body_model)
+    elif args.body_model is not None:
+        cfg.data = _data_spec(cfg.data.partition("?")[0], args.body_model)
+    changed = _differences(cfg, preset(cfg.preset))
+    print(f"settings of {args.init_from}: the {cfg.preset!r} preset on --data {cfg.data}"
+          + (" with " + " ".join(f"--set {c}" for c in changed) if changed else "")
+          + "; this command's options apply on top (--set turns an inherited switch off, e.g. "
+          "--set train.bf16=false)")
+    return cfg
+
+
+def _differences(cfg, reference) -> list[str]:
+    """``section.field=value`` for every model / train field where ``cfg`` differs from ``reference``."""
+    from dataclasses import fields
+
+    out = []
+    for section in ("model", "train"):
+        mine, theirs = getattr(cfg, section), getattr(reference, section)
+        for f in fields(mine):
+            if f.name not in ("num_joints", "num_actions", "num_styles", "steps") and \
+                    getattr(mine, f.name) != getattr(theirs, f.name):
+                out.append(f"{section}.{f.name}={_as_option(getattr(mine, f.name))}")
+    return out
+
+
+def _as_option(value) -> str:
+    """A value as ``--set`` reads it back (no spaces, so that the line pastes into a shell)."""
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, (tuple, list)):
+        return ",".join(_as_option(v) for v in value)
+    return str(value)
 
 
 def _data_spec(data: str, body_model: str | None) -> str:

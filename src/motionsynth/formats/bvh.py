@@ -42,7 +42,7 @@ from scipy.spatial.transform import Rotation
 from motionsynth.formats import bandai
 from motionsynth.formats.expmap import FormatError
 from motionsynth.motion import MAX_FPS, MIN_FPS, Motion
-from motionsynth.skeleton import Skeleton, derive_parts
+from motionsynth.skeleton import Skeleton, children_of, derive_parts
 
 #: Metres per file unit, by name.
 UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001, "inch": 0.0254}
@@ -633,10 +633,12 @@ def write_bvh_report(motion: Motion, path: str | Path, rotation_order: str | Non
     themselves have it, the rotations alone carrying the motion), except on a joint whose bone stretches in the
     motion (by more than half its length, or 5 cm) or that ``translated_joints`` names.
 
-    A skeleton is rigid where a BVH file is not: joints that hang from one parent (Bandai-Namco's hips and both
-    legs, its chest, neck and shoulders) keep their rest arrangement in the file but not necessarily in a
-    synthesised motion, whose bones `Synthesizer.keep_bones` holds to length only. Without position channels on
-    them the file then cannot reproduce the positions; the report says how far it lands.
+    A BVH skeleton is rigid where a motion need not be: joints that hang from one parent (Bandai-Namco's hips and
+    both legs, its chest, neck and shoulders) keep their rest arrangement in the file. `Synthesizer.keep_bones`
+    makes every sample a pose of the rigid skeleton (`representation.hold_bone_lengths` with the skeleton's
+    offsets: bones at their lengths, sibling sets in their rest arrangement), so its file lands within a
+    millimetre of it; what given joints leave (a chain between given joints that did not converge, given joints
+    out of the rest arrangement), or any other motion whose bones stretch, the report says, never hidden.
 
     The motion's labels go to ``<name>.labels.json`` beside the file (BVH has no place for them), which
     :func:`read_bvh` reads back; a stale one is removed when the motion has none.
@@ -768,7 +770,7 @@ def _default_layout(skeleton: Skeleton, order: str, free: np.ndarray) -> list[_O
     position = ("Xposition", "Yposition", "Zposition")
     out: list[_OutJoint] = []
     where: dict[int, int] = {}
-    children = _children(skeleton.parents)
+    children = children_of(skeleton.parents)
     for j in _preorder(skeleton):
         p = skeleton.parents[j]
         chans = position + rot if free[j] or p < 0 else rot
@@ -783,22 +785,13 @@ def _default_layout(skeleton: Skeleton, order: str, free: np.ndarray) -> list[_O
 
 def _preorder(skeleton: Skeleton) -> list[int]:
     """Depth-first order, children in index order: the order BVH nests joints in."""
-    children = _children(skeleton.parents)
+    children = children_of(skeleton.parents)
     order, stack = [], [skeleton.root]
     while stack:
         j = stack.pop()
         order.append(j)
         stack.extend(reversed(children[j]))
     return order
-
-
-def _children(parents: Sequence[int]) -> list[list[int]]:
-    """Children of every joint, in index order."""
-    out: list[list[int]] = [[] for _ in parents]
-    for j, p in enumerate(parents):
-        if p >= 0:
-            out[p].append(j)
-    return out
 
 
 def _layout_from_hierarchy(h: BVHHierarchy, order: str | None, forced: np.ndarray) -> list[_OutJoint]:

@@ -507,7 +507,7 @@ def _choose_model(registry: ModelRegistry, name: str | None, motion: Motion | No
     except ModelUnavailable as e:
         raise HTTPException(503, f"model: {e}") from None
     if motion is not None:
-        why = entry.misfit(motion)  # now with the loaded model's own check
+        why = entry.misfit(motion, mapped=registry.mapped_only(motion))  # now with the loaded model's own check
         if why is not None:
             raise HTTPException(422, f"model: {why}")
     return entry, synth

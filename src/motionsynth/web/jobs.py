@@ -81,6 +81,10 @@ def run_job(synthesizer: Any, job: Job) -> list[Motion]:
         fn = synthesizer.complete
         args = (job.motion, job.mask)
         kwargs = {"action": job.action, "style": job.style}
+        model_skeleton = getattr(synthesizer, "skeleton", None)
+        if (model_skeleton is not None and isinstance(job.motion, Motion) and _accepts(fn, "joint_map")
+                and not job.motion.skeleton.same_structure(model_skeleton)):
+            kwargs["joint_map"] = "auto"  # another humanoid rig (the model check accepted its automatic map)
     if job.temperature is not None:
         if not _accepts(fn, "temperature"):
             raise TypeError("this synthesizer takes no temperature")

@@ -26,6 +26,16 @@ from motionsynth.web import schemas
 log = logging.getLogger("motionsynth.web")
 
 
+def _takes_joint_map(fn: Callable) -> bool:
+    """Whether a synthesizer's method takes ``joint_map`` (`motionsynth.synthesize.Synthesizer`'s do)."""
+    import inspect
+
+    try:
+        return "joint_map" in inspect.signature(fn).parameters
+    except (TypeError, ValueError):
+        return False
+
+
 class ModelUnavailable(Exception):
     """A model could not be loaded; the message says why (the page shows it)."""
 
@@ -127,8 +137,9 @@ class ModelEntry:
                 pass
         return self._meta or ModelMeta()
 
-    def misfit(self, motion: Motion) -> str | None:
-        """None when the model takes ``motion`` (its skeleton), else the reason."""
+    def misfit(self, motion: Motion, mapped: bool = True) -> str | None:
+        """None when the model takes ``motion`` (its skeleton, or with ``mapped`` another humanoid rig through the
+        automatic joint map of `motionsynth.rig`), else the reason."""
         if self.error is not None:
             return self.error
         synthesizer = self._synthesizer
@@ -136,7 +147,12 @@ class ModelEntry:
             try:
                 synthesizer.check_motion(motion)
             except USER_ERRORS as e:
-                return str(e)
+                if not mapped or not _takes_joint_map(synthesizer.check_motion):
+                    return str(e)
+                try:  # another humanoid rig: fits through the automatic joint map (motionsynth.rig)
+                    synthesizer.check_motion(motion, joint_map="auto")
+                except USER_ERRORS as e2:
+                    return f"{e} (automatic joint map: {e2})"
             return None
         if synthesizer is not None:  # a synthesizer that cannot check motions is trusted to take any
             return None
@@ -144,11 +160,33 @@ class ModelEntry:
         if self.error is not None:
             return self.error
         if self._synthesizer is not None:
-            return self.misfit(motion)
+            return self.misfit(motion, mapped)
         if skeleton is None or motion.skeleton.same_structure(skeleton):
             return None
+        if mapped:
+            from motionsynth.rig import auto_joint_map
+
+            try:  # another humanoid rig: fits through the automatic joint map (motionsynth.rig)
+                auto_joint_map(motion.skeleton, skeleton)
+                return None
+            except USER_ERRORS:
+                pass
         return (f"model {self.name!r} wants skeleton {self.meta.describe_skeleton()}, not {motion.skeleton.name!r} "
                 f"({motion.skeleton.num_joints} joints)")
+
+    def coverage(self, motion: Motion) -> float:
+        """The share of this model's joints that ``motion``'s rig gives through the automatic joint map (0 when
+        it gives none or the map fails): a Bandai-like rig prefers the Bandai model to CMU's 38 joints."""
+        from motionsynth.rig import auto_joint_map
+
+        skeleton = self.meta.skeleton
+        if skeleton is None:
+            return 0.0
+        try:
+            jm = auto_joint_map(motion.skeleton, skeleton, strict=False)
+        except USER_ERRORS:
+            return 0.0
+        return float(jm.available.mean())
 
     def info(self, default: bool = False) -> schemas.ModelInfo:
         m = self.meta
@@ -195,8 +233,18 @@ class ModelRegistry:
         return self.entries.get(name)
 
     def fitting(self, motion: Motion) -> list[ModelEntry]:
-        """The models that take ``motion``, in the server's order (the default first)."""
-        return [e for e in self.entries.values() if e.misfit(motion) is None]
+        """The models that take ``motion``, in the server's order (the default first): those on its skeleton, else
+        those that take it through the automatic joint map (another humanoid rig, `motionsynth.rig`)."""
+        exact = [e for e in self.entries.values() if e.misfit(motion, mapped=False) is None]
+        if exact:
+            return exact
+        mapped = [e for e in self.entries.values() if e.misfit(motion) is None]
+        return sorted(mapped, key=lambda e: -e.coverage(motion))  # the best-covered skeleton first (stable)
+
+    def mapped_only(self, motion: Motion) -> bool:
+        """Whether no model takes ``motion`` on its own skeleton, so that models take it through the automatic
+        joint map (a clip on a model's skeleton goes to that model and is refused by the others, as before)."""
+        return not any(e.misfit(motion, mapped=False) is None for e in self.entries.values())
 
     def refusal(self, motion: Motion) -> str:
         """Why no model of this server takes ``motion``: which skeleton each model wants."""
