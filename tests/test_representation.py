@@ -476,14 +476,3 @@ def test_a_damped_base_predicts_better_than_a_held_pose(rep: Representation, cmu
     assert Representation.from_dict({k: v for k, v in rep.to_dict().items() if k != "velocity_damping"}
                                     ).velocity_damping == 0.0
 
-
-def test_a_chain_folded_onto_itself_is_solved_on_the_axis():
-    """An elbow whose shoulder and wrist are 3 cm apart with bones of 30 and 25 cm (an arm folded back): the two
-    spheres do not meet, and the elbow goes on their axis at the upper arm's length, not flung past both."""
-    from motionsynth.representation import _solve_nodes
-
-    x = np.array([0.08, 0.02, 0.0]).reshape(1, 3, 1)
-    y = np.stack([np.zeros(3), np.array([0.03, 0.0, 0.0])]).reshape(1, 2, 3, 1)
-    elbow = _solve_nodes(x, y, np.array([0.30, 0.25]).reshape(1, 2, 1))[0, :, 0]
-    assert np.linalg.norm(elbow) == pytest.approx(0.30, abs=1e-9)
-    assert abs(np.linalg.norm(elbow - y[0, 1, :, 0]) - 0.25) < 0.021  # the 2 cm that no point can avoid

@@ -734,7 +734,6 @@ def _solve_nodes(x: np.ndarray, y: np.ndarray, L: np.ndarray) -> np.ndarray:
         u = e / np.maximum(gap, _ZERO)[:, None]
         h = np.where(gap >= La + Lb, 0.5 * (La + gap - Lb),
                      (gap * gap + La * La - Lb * Lb) / (2 * np.maximum(gap, _ZERO)))
-        h = np.clip(h, -La, La)  # one sphere inside the other (a chain folded onto itself): on the axis
         rho = np.sqrt(np.maximum(La * La - h * h, 0.0))
         centre = a + u * h[:, None]
         v = x - centre
