@@ -223,7 +223,7 @@ def test_the_cli_writes_the_inputs_rate_and_model_rate_on_request(capsys, tmp_pa
     assert main(argv + ["--frames", "1:121", "--mask", "inbetween:30:60", "--out", str(tmp_path / "in")]) == 0
     out = capsys.readouterr().out
     assert "input 120 fps, model 60 fps: samples resampled back to 120 fps (use --model-rate to keep 60)" in out
-    assert "120 frames at 120 fps;" in out and "synthesised 1 samples of 120 frames at 120 fps" in out
+    assert "120 frames at 120 fps;" in out and "synthesised 1 sample of 120 frames at 120 fps" in out
     npz, bvh = load(tmp_path / "in" / "sample_1.npz"), load(tmp_path / "in" / "sample_1.bvh")
     assert (npz.num_frames, npz.fps, bvh.num_frames, bvh.fps) == (120, 120.0, 120, 120.0)
     mask = parse_mask("inbetween:30:60", 120, npz.skeleton)

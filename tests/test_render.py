@@ -64,6 +64,10 @@ def test_strip_frames():
     assert strip_frames(100, num_poses=5).tolist() == [0, 25, 50, 74, 99]
     assert strip_frames(10, every=4).tolist() == [0, 4, 8]
     assert strip_frames(3, num_poses=8).tolist() == [0, 1, 2]
+    gap = np.zeros(410, bool)
+    gap[20:50] = True  # a 30-frame gap in a long clip: the poses cover it and 7 frames each side
+    assert strip_frames(410, num_poses=5, synthesised=gap).tolist() == [13, 24, 34, 45, 56]
+    assert strip_frames(100, num_poses=5, synthesised=np.zeros(100, bool)).tolist() == [0, 25, 50, 74, 99]
     with pytest.raises(RenderError, match="every"):
         strip_frames(10, every=0)
 

@@ -505,16 +505,24 @@ class _Mp4Writer:
 
 
 # ---------------------------------------------------------------------------------------------- strips
-def strip_frames(num_frames: int, every: int | None = None, num_poses: int = 8) -> np.ndarray:
+def strip_frames(num_frames: int, every: int | None = None, num_poses: int = 8,
+                 synthesised: np.ndarray | None = None) -> np.ndarray:
     """Frame indices of the key poses of a strip: every ``every``-th frame, else ``num_poses`` evenly spaced
-    frames from the first to the last (fewer if the clip is shorter)."""
+    frames from the first to the last (fewer if the clip is shorter). With ``synthesised`` ((T,) bool: frames
+    with anything to synthesise), the evenly spaced poses cover those frames and a quarter of their span of
+    context on each side, so that a short gap in a long clip is not stepped over."""
     if every is not None:
         if every < 1:
             raise RenderError(f"every must be at least 1, got {every}")
         return np.arange(0, num_frames, every)
     if num_poses < 1:
         raise RenderError(f"num_poses must be at least 1, got {num_poses}")
-    return np.unique(np.rint(np.linspace(0, num_frames - 1, min(num_poses, num_frames))).astype(np.int64))
+    first, last = 0, num_frames - 1
+    if synthesised is not None and np.any(synthesised):
+        where = np.flatnonzero(synthesised)
+        margin = max(1, (where[-1] - where[0] + 1) // 4)
+        first, last = max(0, where[0] - margin), min(num_frames - 1, where[-1] + margin)
+    return np.unique(np.rint(np.linspace(first, last, min(num_poses, last - first + 1))).astype(np.int64))
 
 
 def render_strip(
@@ -556,7 +564,7 @@ def render_strip(
     titles = _check_titles(titles, len(motions))
     if cell_size < 32:
         raise RenderError(f"cell size {cell_size} px is too small (at least 32)")
-    rows = [strip_frames(m.num_frames, every, num_poses) for m in motions]
+    rows = [strip_frames(m.num_frames, every, num_poses, synthesised=~g.all(axis=1)) for m, g in zip(motions, given)]
     n_cols = max(len(r) for r in rows)
     if n_cols > MAX_STRIP_POSES:
         raise RenderError(f"a strip of {n_cols} poses is too wide (at most {MAX_STRIP_POSES}); "

@@ -349,11 +349,15 @@ def run_complete(args: argparse.Namespace) -> int:
     else:
         raise CLIError("--mask SPEC is required (e.g. --mask predict:25), unless the input .npz stores a mask")
 
-    action = args.action
+    action, style = args.action, args.style
+    for key, chosen, known in (("action", action, synth.actions), ("style", style, synth.styles)):
+        own = motion.labels.get(key)
+        if chosen is None and own is not None and own not in known:
+            print(f"note: the input's {key} {own!r} is not one of this model's ({', '.join(known) or 'none'}); "
+                  f"synthesising without it (--{key} to choose one)", file=sys.stderr)
     own = motion.labels.get("action")
     if action is None and own in synth.actions:
         action = own
-    style = args.style
     if style is None and motion.labels.get("style") in synth.styles:
         style = motion.labels["style"]
     synth.check_labels(action, style)
@@ -437,7 +441,8 @@ def run_generate(args: argparse.Namespace) -> int:
 
 def _report(samples: list["Motion"], seconds: float, written: list[Path]) -> None:
     m = samples[0]
-    print(f"synthesised {len(samples)} samples of {m.num_frames} frames at {m.fps:g} fps in {seconds:.2f} s")
+    print(f"synthesised {len(samples)} sample{'s' if len(samples) != 1 else ''} of {m.num_frames} frames at "
+          f"{m.fps:g} fps in {seconds:.2f} s")
     for path in written:
         print(f"wrote {path}")
 

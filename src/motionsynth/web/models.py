@@ -149,10 +149,14 @@ class ModelEntry:
             except USER_ERRORS as e:
                 if not mapped or not _takes_joint_map(synthesizer.check_motion):
                     return str(e)
+                if motion.skeleton.same_structure(synthesizer.skeleton):
+                    return str(e)  # its own skeleton, refused for another reason (no frames, ...)
                 try:  # another humanoid rig: fits through the automatic joint map (motionsynth.rig)
                     synthesizer.check_motion(motion, joint_map="auto")
-                except USER_ERRORS as e2:
-                    return f"{e} (automatic joint map: {e2})"
+                except USER_ERRORS as e2:  # the page maps automatically: no command-line advice here
+                    return (f"model {self.name!r} wants skeleton {self.meta.describe_skeleton()}, not "
+                            f"{motion.skeleton.name!r} ({motion.skeleton.num_joints} joints), and the automatic "
+                            f"joint map does not take this rig: {e2}")
             return None
         if synthesizer is not None:  # a synthesizer that cannot check motions is trusted to take any
             return None
