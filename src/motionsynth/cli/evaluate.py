@@ -17,7 +17,7 @@ _DEFAULT_CHECKPOINT = {"cmu-predict": "cmu", "cmu-stochastic": "cmu", "bandai-in
                        "h36m-stochastic": "none shipped, give --checkpoint (a Human3.6M run)"}
 _VARIANTS = {"cmu-predict": ("sliding", "ltd"), "h36m-predict": ("ltd", "hisrep")}
 #: Where the speed measurements went when they stopped being a protocol.
-SPEED_BENCHMARK = ".venv/bin/python benchmarks/bench_speed.py"
+SPEED_BENCHMARK = "benchmarks/bench_speed.py of a source checkout (.venv/bin/python benchmarks/bench_speed.py)"
 
 
 def _protocol(name: str) -> str:

@@ -289,6 +289,12 @@ def _parse_range(text: str, num_frames: int, fps: float) -> slice:
 # ---------------------------------------------------------------------------------------------- complete
 def run_complete(args: argparse.Namespace) -> int:
     _require_drawing(args)
+    if args.mask:  # a malformed spec or a missing file is refused before the model (and torch) loads
+        from motionsynth.masks import MaskSpec
+
+        MaskSpec.parse(args.mask)
+    if args.input and not Path(args.input).exists():
+        raise CLIError(f"{args.input}: no such file")
     from motionsynth import synthesize
 
     synth = synthesize.load(args.checkpoint)
