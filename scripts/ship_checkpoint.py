@@ -21,14 +21,13 @@ import re
 import shutil
 import sys
 import tempfile
-from dataclasses import fields
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 
 from motionsynth import checkpoint as ckpt  # noqa: E402
-from motionsynth.config import Config, preset  # noqa: E402
+from motionsynth.config import DATA_FIELDS, Config, as_option, differences, preset  # noqa: E402
 
 #: Record entries kept in a shipped checkpoint (everything else is training state).
 KEEP = ("format", "version", "config", "skeleton", "representation", "labels", "fps", "window", "step",
@@ -99,24 +98,16 @@ def training_command(record: dict) -> str:
     switches = {("train", "two_branch"): (False, "--one-branch"), ("model", "use_aam"): (False, "--no-aam"),
                 ("model", "use_attention"): (False, "--no-attention")}
     # Fields that follow from the data or only steer logging and checkpoints.
-    ignored = {"num_joints", "num_actions", "num_styles", "steps", "log_every", "val_every", "checkpoint_every",
-               "keep_checkpoints"}
-    for section in ("model", "train"):
-        ours, theirs = getattr(cfg, section), getattr(base, section)
-        for f in fields(ours):
-            value = getattr(ours, f.name)
-            if f.name in ignored or value == getattr(theirs, f.name):
-                continue
-            if (section, f.name) in switches and value == switches[section, f.name][0]:
-                args.append(switches[section, f.name][1])
-            elif section == "train" and f.name == "w_adversarial" and value == 0:
-                args.append("--no-adversarial")
-            elif section == "train" and f.name in flags:
-                args += [flags[f.name], str(value)]
-            else:
-                text = str(value).lower() if isinstance(value, bool) else ",".join(map(str, value)) if isinstance(
-                    value, (tuple, list)) else str(value)
-                args += ["--set", f"{section}.{f.name}={text}"]
+    ignored = DATA_FIELDS + ("steps", "log_every", "val_every", "checkpoint_every", "keep_checkpoints")
+    for section, name, value in differences(cfg, base, ignore=ignored):
+        if (section, name) in switches and value == switches[section, name][0]:
+            args.append(switches[section, name][1])
+        elif section == "train" and name == "w_adversarial" and value == 0:
+            args.append("--no-adversarial")
+        elif section == "train" and name in flags:
+            args += [flags[name], str(value)]
+        else:
+            args += ["--set", f"{section}.{name}={as_option(value)}"]
     lineage = record.get("initialised_from")
     if not lineage:
         return " ".join(args + ["--out", "RUN_DIR"])

@@ -141,6 +141,32 @@ def with_overrides(cfg: Config, **train_overrides: Any) -> Config:
     return replace(cfg, train=replace(cfg.train, **{k: v for k, v in train_overrides.items() if v is not None}))
 
 
+#: Fields that follow from the data, not from a command's settings.
+DATA_FIELDS = ("num_joints", "num_actions", "num_styles")
+
+
+def differences(cfg: Config, reference: Config, ignore: tuple[str, ...] = DATA_FIELDS) -> list[tuple[str, str, Any]]:
+    """``(section, field, value)`` for every model / train field where ``cfg`` differs from ``reference``, fields
+    named in ``ignore`` left out."""
+    out = []
+    for section in ("model", "train"):
+        mine, theirs = getattr(cfg, section), getattr(reference, section)
+        for f in fields(mine):
+            value = getattr(mine, f.name)
+            if f.name not in ignore and value != getattr(theirs, f.name):
+                out.append((section, f.name, value))
+    return out
+
+
+def as_option(value: Any) -> str:
+    """A value as `set_option` reads it back (no spaces, so that a ``--set`` line pastes into a shell)."""
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, (tuple, list)):
+        return ",".join(as_option(v) for v in value)
+    return str(value)
+
+
 def set_option(cfg: Config, assignment: str) -> Config:
     """Apply one ``section.field=value`` assignment (e.g. ``train.w_velocity=20``, ``model.use_aam=false``),
     the value parsed as the field's type; errors name the known fields."""

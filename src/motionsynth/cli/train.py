@@ -97,7 +97,7 @@ def run(args: argparse.Namespace) -> int:
 def _base_config(args: argparse.Namespace):
     """The preset's settings, or with ``--init-from`` the checkpoint's own (so that a chain of runs keeps its
     representation and losses without repeating every ``--set``); the command's options go on top."""
-    from motionsynth.config import Config, preset
+    from motionsynth.config import DATA_FIELDS, Config, as_option, differences, preset
 
     if args.init_from is None or args.resume:
         cfg = preset(args.preset or "cpu")
@@ -119,35 +119,13 @@ def _base_config(args: argparse.Namespace):
         cfg.data = _data_spec(args.data, args.body_model)
     elif args.body_model is not None:
         cfg.data = _data_spec(cfg.data.partition("?")[0], args.body_model)
-    changed = _differences(cfg, preset(cfg.preset))
+    changed = [f"{section}.{name}={as_option(value)}"
+               for section, name, value in differences(cfg, preset(cfg.preset), ignore=DATA_FIELDS + ("steps",))]
     print(f"settings of {args.init_from}: the {cfg.preset!r} preset on --data {cfg.data}"
           + (" with " + " ".join(f"--set {c}" for c in changed) if changed else "")
           + "; this command's options apply on top (--set turns an inherited switch off, e.g. "
           "--set train.bf16=false)")
     return cfg
-
-
-def _differences(cfg, reference) -> list[str]:
-    """``section.field=value`` for every model / train field where ``cfg`` differs from ``reference``."""
-    from dataclasses import fields
-
-    out = []
-    for section in ("model", "train"):
-        mine, theirs = getattr(cfg, section), getattr(reference, section)
-        for f in fields(mine):
-            if f.name not in ("num_joints", "num_actions", "num_styles", "steps") and \
-                    getattr(mine, f.name) != getattr(theirs, f.name):
-                out.append(f"{section}.{f.name}={_as_option(getattr(mine, f.name))}")
-    return out
-
-
-def _as_option(value) -> str:
-    """A value as ``--set`` reads it back (no spaces, so that the line pastes into a shell)."""
-    if isinstance(value, bool):
-        return str(value).lower()
-    if isinstance(value, (tuple, list)):
-        return ",".join(_as_option(v) for v in value)
-    return str(value)
 
 
 def _data_spec(data: str, body_model: str | None) -> str:
