@@ -476,3 +476,27 @@ def test_a_damped_base_predicts_better_than_a_held_pose(rep: Representation, cmu
     assert Representation.from_dict({k: v for k, v in rep.to_dict().items() if k != "velocity_damping"}
                                     ).velocity_damping == 0.0
 
+
+
+@pytest.mark.parametrize("spec", ["predict:20", "inbetween:16:24", "joints:left_arm", "predict:40+joints:left_arm", "keyframes:8"])
+def test_rows_sharing_a_mask_encode_as_each_row_alone(cmu: WindowDataset, windows: np.ndarray, spec: str):
+    """The K samples of a request share their mask, and `encode` then does its index work once for all of them
+    (interpolation, velocity continuation, the root's extrapolation): the result is each row's own encoding,
+    to the bit."""
+    rep = Representation.fit(windows, cmu.skeleton, cmu.root, attached_limbs=True, velocity_damping=0.85)
+    rows = windows + np.random.default_rng(1).normal(0, 0.01, windows.shape).astype(np.float32)  # rows differ
+    mask = np.broadcast_to(parse_mask(spec, 64, cmu.skeleton), rows.shape[:3]).copy()
+    together = rep.encode(rows, mask)
+    alone = [rep.encode(rows[i:i + 1], mask[i:i + 1]) for i in range(len(rows))]
+    for k in range(3):
+        np.testing.assert_array_equal(together[k], np.concatenate([a[k] for a in alone]))
+
+
+def test_velocity_continuation_of_one_mask_for_every_row_equals_the_mask_repeated():
+    from motionsynth.representation import velocity_continuation
+
+    rng = np.random.default_rng(0)
+    x = rng.normal(size=(5, 12, 4, 3)).astype(np.float32)
+    mask = rng.random((1, 12, 4)) > 0.4
+    np.testing.assert_array_equal(velocity_continuation(x, mask, 0.8),
+                                  velocity_continuation(x, np.repeat(mask, 5, axis=0), 0.8))

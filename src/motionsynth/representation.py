@@ -184,34 +184,41 @@ def gather_frames(x: np.ndarray, frames: np.ndarray) -> np.ndarray:
 def interpolate_in_time(x: np.ndarray, mask: np.ndarray) -> np.ndarray:
     """(B, T, J, 3) float64: each joint linearly interpolated in time between its given frames, the nearest given
     value held before the first and after the last. Entries of a joint given at no frame are meaningless (the
-    caller fills them); given entries are recomputed, not copied. ``mask`` is (B, T, J) bool, or (1, T, J) for
+    caller fills them); given entries come out as they went in. ``mask`` is (B, T, J) bool, or (1, T, J) for
     every window."""
     xf = np.asarray(x, np.float64)
     T = mask.shape[1]
     t = np.arange(T)[None, :, None]
     a, b = last_given_frame(mask), next_given_frame(mask)
-    x_a, x_b = gather_frames(xf, a), gather_frames(xf, b)
     both = (a >= 0) & (b < T)
     w = np.where(both & (b > a), (t - a) / np.maximum(b - a, 1), 0.0)[..., None]
-    inside = x_a + w * (x_b - x_a)
-    return np.where(both[..., None], inside, np.where((a >= 0)[..., None], x_a, x_b))
+    # Where one side is missing both ends are the other one (w is 0 there): one formula, no selection passes
+    x_a = gather_frames(xf, np.where(a >= 0, a, b))
+    x_b = gather_frames(xf, np.where(b < T, b, a))
+    return x_a + w * (x_b - x_a)
+
 
 def velocity_continuation(x: np.ndarray, mask: np.ndarray, damping: float) -> np.ndarray:
     """(B, T, J, 3) displacements that carry each joint on past its given frames at the velocity of its two
     last (first) given frames, damped by ``damping`` a frame: ``v (d + d^2 + ... + d^n)`` at n frames after its
     last given frame (before its first); 0 inside the given range and where the two edge frames are not both
-    given. ``mask`` (B, T, J); 0 <= damping < 1 (0: no continuation)."""
+    given. ``mask`` (B, T, J), or (1, T, J) for every window (the gains are then worked out once);
+    0 <= damping < 1 (0: no continuation)."""
     B, T, J, _ = x.shape
     t = np.arange(T)[None, :, None]
-    given = mask.any(axis=1)  # (B, J)
-    first = mask.argmax(axis=1)  # (B, J)
+    given = mask.any(axis=1)  # (M, J), M = B or 1
+    first = mask.argmax(axis=1)  # (M, J)
     last = T - 1 - mask[:, ::-1].argmax(axis=1)
-    b, j = np.meshgrid(np.arange(B), np.arange(J), indexing="ij")
-    after_ok = given & (last >= 1) & mask[b, np.maximum(last - 1, 0), j]
-    before_ok = given & (first <= T - 2) & mask[b, np.minimum(first + 1, T - 1), j]
-    v_after = np.where(after_ok[..., None], x[b, last, j] - x[b, np.maximum(last - 1, 0), j], 0.0)  # (B, J, 3)
-    v_before = np.where(before_ok[..., None], x[b, first, j] - x[b, np.minimum(first + 1, T - 1), j], 0.0)
-    n_after = np.maximum(t - last[:, None, :], 0)  # (B, T, J)
+    m, j = np.meshgrid(np.arange(len(mask)), np.arange(J), indexing="ij")
+    after_ok = given & (last >= 1) & mask[m, np.maximum(last - 1, 0), j]
+    before_ok = given & (first <= T - 2) & mask[m, np.minimum(first + 1, T - 1), j]
+
+    def at(frames: np.ndarray) -> np.ndarray:  # (M, J) frames -> (B, J, 3) positions
+        return x[m, frames, j] if len(mask) == B else x[:, frames[0], np.arange(J)]
+
+    v_after = np.where(after_ok[..., None], at(last) - at(np.maximum(last - 1, 0)), 0.0)  # (B, J, 3)
+    v_before = np.where(before_ok[..., None], at(first) - at(np.minimum(first + 1, T - 1)), 0.0)
+    n_after = np.maximum(t - last[:, None, :], 0)  # (M, T, J)
     n_before = np.maximum(first[:, None, :] - t, 0)
     gain = lambda n: damping * (1.0 - damping ** n) / (1.0 - damping) if damping else np.zeros(n.shape)
     return (gain(n_after)[..., None] * v_after[:, None] + gain(n_before)[..., None] * v_before[:, None]).astype(np.float32)
@@ -292,21 +299,21 @@ class Representation:
         filled = np.where(mask[..., None], positions, 0.0).astype(np.float32)
         # The K samples of a request share their mask: its frame indices are then worked out once
         shared = B > 1 and bool((mask == mask[:1]).all())
+        one = mask[:1] if shared else mask  # the mask that every row's index work is done on
         if shared and has_any[0]:
-            filled = np.where(mask[..., None], filled, interpolate_in_time(filled, mask[:1])).astype(np.float32)
+            filled = interpolate_in_time(filled, one).astype(np.float32)
         elif has_any.any():
-            some = mask[has_any]
-            filled[has_any] = np.where(some[..., None], filled[has_any], interpolate_in_time(filled[has_any], some))
+            filled[has_any] = interpolate_in_time(filled[has_any], mask[has_any])
         if has_any.any():
             r = slice(self.root, self.root + 1)
             if self.velocity_damping:
-                filled[:, :, r] += velocity_continuation(filled[:, :, r], mask[:, :, r], self.velocity_damping)
-            self._extrapolate_with_the_root(filled, mask[:1] if shared else mask)
+                filled[:, :, r] += velocity_continuation(filled[:, :, r], one[:, :, r], self.velocity_damping)
+            self._extrapolate_with_the_root(filled, one)
             if self.velocity_damping:
                 moving = np.ones(J, bool)
                 moving[self.root] = False
                 relative = filled - filled[:, :, r]
-                filled[:, :, moving] += velocity_continuation(relative, mask, self.velocity_damping)[:, :, moving]
+                filled[:, :, moving] += velocity_continuation(relative, one, self.velocity_damping)[:, :, moving]
         # Clipped to the range the tanh outputs can reach back from: a base far outside it is a bad guess anyway.
         base = np.clip(self.normalizer.normalize(to_features(filled, self.root, anchors)), -1.5, 1.5)
         # A joint with no known feature in the window (given at no frame where the root is given too: limb
@@ -337,6 +344,11 @@ class Representation:
         if not outside.any():
             return
         edge = np.where(t < first, first, last)  # (B, T, J): the given frame whose offset is held
+        if len(mask) == 1 < B:  # one mask for every row: only the entries outside are touched
+            tt, jj = np.nonzero(outside[0])
+            e, root = edge[0, tt, jj], self.root
+            filled[:, tt, jj] = filled[:, tt, root] + (filled[:, e, jj] - filled[:, e, root])
+            return
         at_edge = gather_frames(filled, edge) - gather_frames(filled[:, :, [self.root] * J], edge)
         root = filled[:, :, self.root : self.root + 1]  # (B, T, 1, 3)
         filled[:] = np.where(outside[..., None], root + at_edge, filled)
