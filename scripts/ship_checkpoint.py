@@ -119,7 +119,7 @@ def training_command(record: dict) -> str:
         args += ["--init-from", f"{source.relative_to(REPO)} (the step-{lineage['step']} model as shipped)"]
     else:
         args += ["--init-from", f"RUN_DIR_{lineage['step']}/{source.name}"]
-    return (earlier + (f" (stopped at step {lineage['step']})" if stopped else "") + ", then "
+    return (earlier + (f" (stopped at step {lineage['step']})" if stopped else "") + ckpt.CHAIN_SEPARATOR
             + " ".join(args + ["--out", "RUN_DIR"]))
 
 

@@ -32,6 +32,16 @@ VERSION = 1
 MODEL_FILE, RECORD_FILE, TRAIN_FILE = "model.safetensors", "checkpoint.json", "train.safetensors"
 
 
+#: How a record's ``training_command`` joins the commands of a chain of runs, earliest first (each run
+#: initialised from the one before: ``scripts/ship_checkpoint.py`` writes it, `training_stages` reads it).
+CHAIN_SEPARATOR = ", then "
+
+
+def training_stages(command: str) -> list[str]:
+    """The commands of a record's ``training_command``, earliest first."""
+    return command.split(CHAIN_SEPARATOR)
+
+
 def code_revision() -> str:
     """The git commit of the code (with ``+dirty`` for uncommitted changes), or ``unknown``."""
     here = Path(__file__).resolve().parent

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
-
+from motionsynth.checkpoint import training_stages
 from motionsynth.masks import describe_mask, parse_mask
 from motionsynth.motion import Motion
 from motionsynth.train import baseline_of
@@ -244,11 +244,11 @@ def _e(text: object) -> str:
 
 
 def _training_chain(command: str | None) -> str:
-    """A record's ``training_command`` (commands joined by ", then ", each stage's run folder named RUN_DIR_<step>)
-    as an ordered list, HTML."""
+    """A record's ``training_command`` (`checkpoint.training_stages`, each stage's run folder named
+    RUN_DIR_<step>) as an ordered list, HTML."""
     if not command:
         return _e("(not recorded)")
-    stages = command.split(", then ")
+    stages = training_stages(command)
     if len(stages) == 1:
         return f"<code>{_e(command)}</code>"
     items = "".join(f"<li><code>{_e(stage)}</code></li>" for stage in stages)

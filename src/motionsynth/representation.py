@@ -153,7 +153,10 @@ def rotate_windows(positions: np.ndarray, angles: np.ndarray, pivots: np.ndarray
     p = pivots[:, None, None, :].astype(np.float32)
     d = positions - p
     x, z = d[..., 0], d[..., 2]
-    return (np.stack([c * x + s * z, d[..., 1], -s * x + c * z], axis=-1) + p).astype(np.float32)
+    out = np.empty(d.shape, d.dtype)  # filled in place: no stacked copy
+    out[..., 0], out[..., 1], out[..., 2] = c * x + s * z, d[..., 1], -s * x + c * z
+    out += p
+    return out.astype(np.float32, copy=False)
 
 
 # --------------------------------------------------------------------------------------------- base fill
@@ -269,7 +272,7 @@ class Representation:
         angles = heading_angles(positions, mask, self.root, self.facing) if self.facing else np.zeros(len(positions), np.float32)
         if not angles.any():
             return positions, angles
-        pivots = ground_origin(np.where(mask[..., None], positions, 0.0), self.root, self.anchors(mask))
+        pivots = self._anchor_points(positions, mask)
         return rotate_windows(positions, angles, pivots), angles
 
     def anchors(self, mask: np.ndarray) -> np.ndarray:
@@ -277,6 +280,12 @@ class Representation:
         given, else 0."""
         given = mask[..., self.root]
         return np.where(given.any(axis=1), given.argmax(axis=1), 0)
+
+    def _anchor_points(self, positions: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """(B, 3) the anchor frames' ground points (`ground_origin`) of (B, T, J, 3) positions, read from given
+        entries only (the root's column is all it needs)."""
+        r = slice(self.root, self.root + 1)
+        return ground_origin(np.where(mask[..., r, None], positions[..., r, :], 0.0), 0, self.anchors(mask))
 
     def model_mask(self, mask: np.ndarray) -> np.ndarray:
         """(B, T, J) position mask -> the mask of known features (joint and root given)."""
@@ -407,13 +416,13 @@ class Representation:
         B, K, T = series.shape
         positions = np.asarray(positions, np.float32)
         feats = self.normalizer.denormalize(np.asarray(series).transpose(0, 2, 1).reshape(B, T, K // 3, 3))
-        origin = ground_origin(np.where(mask[..., None], positions, 0.0), self.root, self.anchors(mask))
+        origin = self._anchor_points(positions, mask)
         out = from_features(feats, self.root, origin)
         if self.facing:
             angles = heading_angles(positions, mask, self.root, self.facing)
             if angles.any():
                 out = rotate_windows(out, -angles, origin)
-        return np.where(mask[..., None], positions, out).astype(np.float32)
+        return np.where(mask[..., None], positions, out).astype(np.float32, copy=False)
 
     def to_dict(self) -> dict:
         return {"normalizer": self.normalizer.to_dict(), "trajectory_joint": self.root,
