@@ -20,7 +20,7 @@ from motionsynth import checkpoint as ckpt
 from motionsynth.config import Config, preset
 from motionsynth.errors import CheckpointError
 from motionsynth.model import CVAE
-from motionsynth.train import Data, Dist, Trainer, prepare_data, resolve_fps, resume, save
+from motionsynth.train import Data, Dist, Trainer, prepare_data, record, resolve_fps, resume, save
 
 pytestmark = pytest.mark.slow  # every test reads the whole CMU training set (once per module)
 
@@ -29,10 +29,11 @@ STATE_KEYS = ("model", "disc", "disc_rec", "classifier")
 
 
 def tiny_config(**train) -> Config:
-    """preset('cpu') shrunk to seconds: T=32, widths 16/32, latent 8, discriminators of width 16, batch 8."""
+    """preset('cpu') shrunk to seconds: T=32, widths 16/32, latent 8, discriminators of width 16, batch 8, in
+    float32 unless ``bf16=True`` is asked for (the tests compare losses and states to float32 precision)."""
     cfg = preset("cpu")
     cfg.model = replace(cfg.model, window=32, widths=(16, 32), latent_channels=8, disc_width=16)
-    cfg.train = replace(cfg.train, batch_size=8, **train)
+    cfg.train = replace(cfg.train, **{"batch_size": 8, "bf16": False, **train})
     return resolve_fps(cfg)
 
 
@@ -315,8 +316,12 @@ def small_root(data_root: Path, tmp_path_factory: pytest.TempPathFactory) -> Pat
 
 
 def cli_train(root: Path, out: Path, *extra: str, launcher: list[str] | None = None) -> list[str]:
+    """The CLI run of the tests below: the cpu preset at batch 8, in float32 (the preset's bf16 autocast rounds
+    differently with two ranks' half batches, and the DDP test compares weights to 1e-4); a resumed run keeps
+    the settings it started with."""
+    precision = [] if "--resume" in extra else ["--set", "train.bf16=false"]
     args = ["train", "--data", "cmu", "--data-root", str(root), "--preset", "cpu", "--batch-size", "8",
-            "--checkpoint-every", "2", "--out", str(out), *extra]
+            *precision, "--checkpoint-every", "2", "--out", str(out), *extra]
     return (launcher or [sys.executable]) + ["-m", "motionsynth"] + args
 
 
@@ -547,3 +552,12 @@ def test_the_gpu_script_stops_at_its_time_budget_and_exports_flat(small_root: Pa
                            env=ENV, capture_output=True, text=True, timeout=600)
     assert again.returncode == 0, again.stderr[-2000:]
     assert f"initialised from {out} at step {record['step']}" in again.stdout
+
+
+def test_a_checkpoint_names_the_code_its_run_started_with(data: Data, monkeypatch: pytest.MonkeyPatch):
+    """A long run's checkpoints keep the revision of the code the process imported, though the working tree
+    moves on to new commits while it trains."""
+    monkeypatch.setattr(ckpt, "code_revision", lambda: "aaaaaaa")
+    trainer = Trainer(tiny_config(), data)
+    monkeypatch.setattr(ckpt, "code_revision", lambda: "bbbbbbb+dirty")
+    assert record(trainer)["code_revision"] == "aaaaaaa"

@@ -121,15 +121,18 @@ class Config:
 def preset(name: str) -> Config:
     """``paper``: the published sizes (T=128, widths 128/256, latent 256, batch 128, Adam 1e-4, betas (0, 0.999)).
     ``cpu``: a model that learns something real in an hour on one CPU core (T=64, widths 64/128, latent 32,
-    batch 32, Adam 1e-3 betas (0.9, 0.999), residual decoder without spectral norm, appearance on positions,
-    canonical heading, lighter KL/adversarial weights; each choice measured in the README, "Training")."""
+    batch 128 under bf16 autocast, Adam 1e-3 betas (0.9, 0.999), residual decoder without spectral norm,
+    appearance on positions, canonical heading, lighter KL/adversarial weights; each choice measured in the
+    README, "Training"). Until session 8 it trained at batch 32 in float32 (every shipped checkpoint so far):
+    batch 128 under bf16 runs 1.9x the samples a second on AMX / AVX-512 bf16 CPUs and validates better at
+    the same step and wall-clock (README, "Speed")."""
     if name == "paper":
         return Config(preset="paper")
     if name == "cpu":
         return Config(
             model=ModelConfig(window=64, widths=(64, 128), latent_channels=32, disc_width=48, attention_heads=4,
                               residual=True, generator_spectral_norm=False),
-            train=TrainConfig(batch_size=32, lr=1e-3, betas=(0.9, 0.999), w_kl=5.0, w_adversarial=0.1,
+            train=TrainConfig(batch_size=128, bf16=True, lr=1e-3, betas=(0.9, 0.999), w_kl=5.0, w_adversarial=0.1,
                               w_feature_matching=0.5, w_classifier=0.1, appearance_unit_m=0.1,
                               canonical_heading=True, val_every=500, checkpoint_every=250, val_windows=128),
             preset="cpu",

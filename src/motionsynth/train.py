@@ -135,6 +135,8 @@ class Trainer:
         self.noise = torch.Generator().manual_seed(tc.seed + 1)  # latent noise, global over ranks
         self.masks = MaskSampler(rng=self.rng)
         self.history: list[dict[str, float]] = []
+        # The code this process runs: read now, since the working tree may move on (new commits) during a long run
+        self.code_revision = ckpt.code_revision()
         self.lineage: dict[str, Any] | None = None  # the run this one was initialised from (`train`'s init_from)
         norm = data.representation.normalizer
         self._mean, self._scale = (torch.from_numpy(a).to(self.device) for a in (norm.mean, norm.scale))
@@ -423,7 +425,7 @@ def record(trainer: Trainer) -> dict[str, Any]:
         "fps": trainer.cfg.fps,
         "window": trainer.cfg.model.window,
         "step": trainer.step,
-        "code_revision": ckpt.code_revision(),
+        "code_revision": trainer.code_revision,
         "data": trainer.cfg.data,
         **({"initialised_from": trainer.lineage} if trainer.lineage else {}),
     }

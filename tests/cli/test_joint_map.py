@@ -2,6 +2,7 @@
 (renamed joints, End Sites turned into named joints; see tests/test_rig.py)."""
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -33,7 +34,9 @@ def test_complete_with_the_automatic_map_writes_the_users_rig(capsys, tmp_path, 
     assert code == 0, err
     assert "joint map (auto): 21 of the rig's 26 joints onto 'bandai21'" in out
     assert "extra (carried): mixamorig:HeadTop_End" in out
-    assert "sample_1.bvh: on the input's BVH skeleton; BVH fit residual max 0.000 mm" in out
+    for k in (1, 2):  # the file reproduces the sample to well under a millimetre (float32 rounding of the angles)
+        residual = re.search(rf"sample_{k}.bvh: on the input's BVH skeleton; BVH fit residual max ([0-9.]+) mm", out)
+        assert residual is not None and float(residual.group(1)) <= 0.01, out
     source = load(rig)
     for k in (1, 2):
         back = load(tmp_path / "out" / f"sample_{k}.bvh")
