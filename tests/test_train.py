@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+import warnings
 from dataclasses import replace
 from pathlib import Path
 
@@ -561,3 +562,15 @@ def test_a_checkpoint_names_the_code_its_run_started_with(data: Data, monkeypatc
     trainer = Trainer(tiny_config(), data)
     monkeypatch.setattr(ckpt, "code_revision", lambda: "bbbbbbb+dirty")
     assert record(trainer)["code_revision"] == "aaaaaaa"
+
+
+def test_bf16_on_a_cpu_without_bf16_units_warns(data: Data, monkeypatch: pytest.MonkeyPatch):
+    import motionsynth.train as train_module
+
+    monkeypatch.setattr(train_module, "cpu_has_bf16_units", lambda: False)
+    with pytest.warns(UserWarning, match="without bf16 units"):
+        Trainer(tiny_config(bf16=True), data)
+    monkeypatch.setattr(train_module, "cpu_has_bf16_units", lambda: True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        Trainer(tiny_config(bf16=True), data)

@@ -13,6 +13,7 @@ import copy
 import json
 import os
 import time
+import warnings
 from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
 from pathlib import Path
@@ -117,6 +118,10 @@ class Trainer:
         if cfg.train.batch_size % self.ddp.world:
             raise ValueError(f"batch size {cfg.train.batch_size} does not split over {self.ddp.world} processes")
         mc, tc = cfg.model, cfg.train
+        if tc.bf16 and self.device.type == "cpu" and not cpu_has_bf16_units():
+            warnings.warn("bf16 autocast on a CPU without bf16 units (AVX-512 BF16 or AMX) runs slower than "
+                          "float32 here: add --set train.bf16=false (the cpu preset turns bf16 on for CPUs that "
+                          "have them)", stacklevel=2)
         mc.num_joints = data.train.skeleton.num_joints
         mc.num_actions = len(data.labels.get("action", []))
         mc.num_styles = len(data.labels.get("style", []))
@@ -288,6 +293,12 @@ class Trainer:
             opt.load_state_dict(sd)
         torch.set_rng_state(tensors["rng.torch"])
         self.noise.set_state(tensors["rng.noise"])
+
+
+def cpu_has_bf16_units() -> bool:
+    """Whether this CPU multiplies bf16 in hardware (AVX-512 BF16 or AMX), where bf16 autocast pays."""
+    checks = [getattr(torch.cpu, name, None) for name in ("_is_avx512_bf16_supported", "_is_amx_tile_supported")]
+    return any(check() for check in checks if check is not None)
 
 
 @contextmanager
