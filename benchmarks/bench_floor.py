@@ -33,6 +33,7 @@ from torch.utils._python_dispatch import TorchDispatchMode
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import bench_train  # noqa: E402
+from bench_speed import _timings  # noqa: E402
 from motionsynth.config import preset, set_option  # noqa: E402
 from motionsynth.evaluation import clips  # noqa: E402
 from motionsynth.train import Trainer  # noqa: E402
@@ -68,14 +69,8 @@ def replay_ms(calls: list[tuple], dtype: torch.dtype, repeats: int = 5) -> float
         for f, args, kw in inputs:
             f(*args, **kw)
 
-    run()
-    times = []
     with torch.no_grad():
-        for _ in range(repeats):
-            t = time.perf_counter()
-            run()
-            times.append(time.perf_counter() - t)
-    return 1000 * float(np.median(times))
+        return 1000 * _timings(run, repeats)[0]
 
 
 def synthesis_floor(samples: int, frames: int, data_root=None, repeats: int = 5) -> dict:
@@ -84,17 +79,12 @@ def synthesis_floor(samples: int, frames: int, data_root=None, repeats: int = 5)
     synth = motionsynth.load("cmu")
     clip = clips("cmu", "test", data_root, fps=synth.fps)[0].positions[:frames]
     call = lambda: synth.complete(clip, "predict:25", samples=samples, seed=0)
-    call()
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        call()
-        times.append(time.perf_counter() - t)
+    call_s, _ = _timings(call, repeats)
     recorder = RecordArithmetic()
     with recorder:
         call()
     return {"request": f"{samples} samples of a {frames}-frame predict:25 request (shipped cmu)",
-            "call_ms": 1000 * float(np.median(times)), "ops": len(recorder.calls),
+            "call_ms": 1000 * call_s, "ops": len(recorder.calls),
             "arithmetic_float32_ms": replay_ms(recorder.calls, torch.float32, repeats),
             "arithmetic_bf16_ms": replay_ms(recorder.calls, torch.bfloat16, repeats)}
 
