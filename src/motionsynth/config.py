@@ -123,9 +123,8 @@ def preset(name: str) -> Config:
     ``cpu``: a model that learns something real in an hour on one CPU core (T=64, widths 64/128, latent 32,
     batch 128 under bf16 autocast, Adam 1e-3 betas (0.9, 0.999), residual decoder without spectral norm,
     appearance on positions, canonical heading, lighter KL/adversarial weights; each choice measured in the
-    README, "Training"). Until session 8 it trained at batch 32 in float32 (every shipped checkpoint so far):
-    batch 128 under bf16 runs 1.9x the samples a second on AMX / AVX-512 bf16 CPUs and validates better at
-    the same step and wall-clock (README, "Speed")."""
+    README, "Training"; batch 128 under bf16, which CPUs with bf16 units run fastest, in "Speed"). Until session 8
+    it trained at batch 32 in float32, as every shipped checkpoint so far did."""
     if name == "paper":
         return Config(preset="paper")
     if name == "cpu":

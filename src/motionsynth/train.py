@@ -296,9 +296,11 @@ class Trainer:
 
 
 def cpu_has_bf16_units() -> bool:
-    """Whether this CPU multiplies bf16 in hardware (AVX-512 BF16 or AMX), where bf16 autocast pays."""
+    """Whether this CPU multiplies bf16 in hardware (AVX-512 BF16 or AMX), where bf16 autocast pays; True where
+    this torch cannot tell (its probes are private), so that nobody is warned for nothing."""
     checks = [getattr(torch.cpu, name, None) for name in ("_is_avx512_bf16_supported", "_is_amx_tile_supported")]
-    return any(check() for check in checks if check is not None)
+    checks = [check for check in checks if check is not None]
+    return not checks or any(check() for check in checks)
 
 
 @contextmanager
