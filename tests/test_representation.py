@@ -500,3 +500,19 @@ def test_velocity_continuation_of_one_mask_for_every_row_equals_the_mask_repeate
     mask = rng.random((1, 12, 4)) > 0.4
     np.testing.assert_array_equal(velocity_continuation(x, mask, 0.8),
                                   velocity_continuation(x, np.repeat(mask, 5, axis=0), 0.8))
+
+
+def test_a_joint_between_two_neighbours_closer_than_its_bones_differ_stays_near_them():
+    """A folded chain: the two given neighbours of a joint 1 mm apart, its bones 0.30 and 0.25 m. No point is at
+    both lengths; the joint goes to the point on their axis that splits the misfit (0.275 m from each, about),
+    where it used to fly to (0.3^2 - 0.25^2) / 2 mm = 13.75 m."""
+    from motionsynth.representation import _solve_nodes
+
+    a, b = np.zeros(3), np.array([0.001, 0.0, 0.0])
+    for La, Lb in ((0.30, 0.25), (0.25, 0.30)):
+        y = np.stack([a, b])[None, :, :, None]  # (k=1, d=2, 3, N=1)
+        x = np.array([0.1, 0.2, 0.0])[None, :, None]
+        p = _solve_nodes(x, y, np.array([La, Lb])[None, :, None])[0, :, 0]
+        da, db = np.linalg.norm(p - a), np.linalg.norm(p - b)
+        assert abs(da - La) + abs(db - Lb) == pytest.approx(abs(La - Lb) - 0.001, abs=1e-9)
+        assert abs(da - La) == pytest.approx(abs(db - Lb), abs=1e-9)

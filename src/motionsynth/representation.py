@@ -753,9 +753,13 @@ def _solve_nodes(x: np.ndarray, y: np.ndarray, L: np.ndarray) -> np.ndarray:
         e = b - a
         gap = np.sqrt(np.einsum("kcn,kcn->kn", e, e))
         u = e / np.maximum(gap, _ZERO)[:, None]
+        # where the spheres miss each other (the chain stretched too far, or folded: one sphere inside the other,
+        # the two neighbours closer than the bones' difference) the point on the axis that splits the misfit
+        folded = gap <= np.abs(La - Lb)
         h = np.where(gap >= La + Lb, 0.5 * (La + gap - Lb),
-                     (gap * gap + La * La - Lb * Lb) / (2 * np.maximum(gap, _ZERO)))
-        rho = np.sqrt(np.maximum(La * La - h * h, 0.0))
+                     np.where(folded, np.where(La > Lb, 0.5 * (La + gap + Lb), -0.5 * (La + Lb - gap)),
+                              (gap * gap + La * La - Lb * Lb) / (2 * np.maximum(gap, _ZERO))))
+        rho = np.where(folded, 0.0, np.sqrt(np.maximum(La * La - h * h, 0.0)))  # (on the axis where they miss)
         centre = a + u * h[:, None]
         v = x - centre
         v = v - u * np.einsum("kcn,kcn->kn", v, u)[:, None]
