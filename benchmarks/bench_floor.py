@@ -23,10 +23,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import time
 from pathlib import Path
 
-import numpy as np
 import torch
 from torch.utils._python_dispatch import TorchDispatchMode
 
@@ -34,9 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import bench_train  # noqa: E402
 from bench_speed import _timings  # noqa: E402
-from motionsynth.config import preset, set_option  # noqa: E402
 from motionsynth.evaluation import clips  # noqa: E402
-from motionsynth.train import Trainer  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "floor.json"
 ARITHMETIC = {torch.ops.aten.convolution.default, torch.ops.aten.mm.default, torch.ops.aten.bmm.default,
@@ -90,20 +86,11 @@ def synthesis_floor(samples: int, frames: int, data_root=None, repeats: int = 5)
 
 
 def training_ceiling(steps: int = 6, warmup: int = 2) -> dict:
-    out = {}
-    for name, extra in (("with critics", ()), ("generator alone", ("train.w_adversarial=0",))):
-        cfg = preset("cpu")
-        for a in ("train.batch_size=128", "train.bf16=true", *extra):
-            cfg = set_option(cfg, a)
-        trainer = Trainer(cfg, bench_train.synthetic_data(cfg))
-        times = []
-        for i in range(warmup + steps):
-            t = time.perf_counter()
-            trainer.train_step(trainer.next_batch())
-            if i >= warmup:
-                times.append(time.perf_counter() - t)
-        out[name] = cfg.train.batch_size / float(np.median(times))
-    return out
+    """Samples per second of the cpu preset at batch 128 under bf16, with the critics and without them
+    (`bench_train.bench_preset`: median of next_batch + train_step)."""
+    settings = ("train.batch_size=128", "train.bf16=true")
+    return {name: bench_train.bench_preset("cpu", steps, warmup, "cpu", settings + extra)["samples_per_s"]
+            for name, extra in (("with critics", ()), ("generator alone", ("train.w_adversarial=0",)))}
 
 
 def main(argv: list[str] | None = None) -> int:
