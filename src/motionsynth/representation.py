@@ -755,10 +755,10 @@ def _solve_nodes(x: np.ndarray, y: np.ndarray, L: np.ndarray) -> np.ndarray:
         u = e / np.maximum(gap, _ZERO)[:, None]
         # where the spheres miss each other (the chain stretched too far, or folded: one sphere inside the other,
         # the two neighbours closer than the bones' difference) the point on the axis that splits the misfit
-        folded = gap <= np.abs(La - Lb)
-        h = np.where(gap >= La + Lb, 0.5 * (La + gap - Lb),
-                     np.where(folded, np.where(La > Lb, 0.5 * (La + gap + Lb), -0.5 * (La + Lb - gap)),
-                              (gap * gap + La * La - Lb * Lb) / (2 * np.maximum(gap, _ZERO))))
+        stretched, folded = gap >= La + Lb, gap <= np.abs(La - Lb)
+        h = np.select([stretched, folded & (La > Lb), folded],
+                      [0.5 * (La + gap - Lb), 0.5 * (La + gap + Lb), -0.5 * (La + Lb - gap)],
+                      (gap * gap + La * La - Lb * Lb) / (2 * np.maximum(gap, _ZERO)))
         rho = np.where(folded, 0.0, np.sqrt(np.maximum(La * La - h * h, 0.0)))  # (on the axis where they miss)
         centre = a + u * h[:, None]
         v = x - centre
