@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from motionsynth import hardware
 import motionsynth
 from motionsynth import formats
 from motionsynth.masks import parse_mask
@@ -30,6 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--data-root", type=Path, default=Path(os.environ.get("MOTIONSYNTH_DATA", "../shared/data")))
     p.add_argument("--samples", type=int, default=5)
     args = p.parse_args(argv)
+    print(hardware.describe(), flush=True)
     print("| model | mask | MPJPE raw / held (mm) | largest bone change raw / held (mm) | ms raw / held |")
     print("|---|---|---|---|---|")
     for name, path in CLIPS.items():

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from motionsynth import hardware
 import motionsynth
 from motionsynth.formats import read_cmu_expmap
 from motionsynth.formats.bvh import BVHFitWarning, read_bvh, write_bvh_report
@@ -63,6 +64,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--data-root", type=Path, default=Path(os.environ.get("MOTIONSYNTH_DATA", "../shared/data")))
     p.add_argument("--samples", type=int, default=2)
     args = p.parse_args(argv)
+    print(hardware.describe(), flush=True)
     K = args.samples
     tmp = Path(tempfile.mkdtemp(prefix="bench_bvh_"))
     print("| model | request | layout | residual max / mean (mm) | MPJPE (mm) | ms |")

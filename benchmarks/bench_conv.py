@@ -17,6 +17,7 @@ import sys
 import time
 from pathlib import Path
 
+from motionsynth import hardware
 import torch
 import torch.nn.functional as F
 
@@ -69,6 +70,7 @@ def main() -> None:
     args = ap.parse_args()
     if args.threads:
         torch.set_num_threads(args.threads)
+    print(hardware.describe(), flush=True)
     peak, peak_bf16 = matmul_gflops(), matmul_gflops(dtype=torch.bfloat16)
     rows = [measure(s, m) for s in SHAPES for m in ("float32", "bf16", "autocast")]
     print(f"{torch.get_num_threads()} thread(s); matmul float32 {peak:.0f} GFLOP/s, bf16 {peak_bf16:.0f} GFLOP/s")
@@ -77,7 +79,7 @@ def main() -> None:
         print(f"{str(tuple(r['shape'])):<26} {r['mode']:<9} {r['forward_ms']:>8.2f} {r['forward_gflops']:>8.0f} "
               f"{r['forward_backward_ms']:>11.2f} {r['forward_backward_gflops']:>8.0f}")
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({"threads": torch.get_num_threads(), "matmul_gflops": peak,
+    args.out.write_text(json.dumps({"cpu": hardware.facts(), "threads": torch.get_num_threads(), "matmul_gflops": peak,
                                     "matmul_gflops_bf16": peak_bf16, "rows": rows}, indent=1) + "\n")
 
 

@@ -34,6 +34,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 
+from motionsynth import hardware
 from motionsynth.formats.expmap import read_cmu_expmap  # noqa: E402
 from motionsynth.metrics import ade, apd  # noqa: E402
 from motionsynth.paths import dataset_dir  # noqa: E402
@@ -109,9 +110,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-labels", action="store_true", help="predict without the action label")
     ap.add_argument("--out", type=Path, default=REPO / "benchmarks" / "results" / "diversity.json")
     args = ap.parse_args(argv)
+    print(hardware.describe(), flush=True)
     results = [measure(c, args.data_root, args.windows_per_file, not args.no_labels)
                for c in (args.checkpoint or [None])]
     report = {
+        "cpu": hardware.facts(),
         "benchmark": "diversity (APD) of predicted futures, CMU-Mocap test clips",
         "protocol": {"actions": list(ACTIONS), "given_frames": GIVEN, "samples": SAMPLES,
                      "fps": "the model's (60 for the shipped CMU model: every 2nd frame of the ~120 Hz files)",

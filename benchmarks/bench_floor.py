@@ -25,6 +25,7 @@ import json
 import sys
 from pathlib import Path
 
+from motionsynth import hardware
 import torch
 from torch.utils._python_dispatch import TorchDispatchMode
 
@@ -103,6 +104,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=RESULTS)
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
+    print(hardware.describe(), flush=True)
     rows = [synthesis_floor(k, args.frames, args.data_root) for k in sorted({1, args.samples})]
     training = {} if args.no_training else training_ceiling()
     print(f"torch {torch.__version__}, {args.threads} threads")
@@ -115,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
         print("\ntraining, cpu preset at batch 128 under bf16 autocast (synthetic CMU-skeleton clips): "
               + "; ".join(f"{k} {v:.1f} samples/s" for k, v in training.items()))
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({"threads": args.threads, "torch": torch.__version__, "synthesis": rows,
+    args.out.write_text(json.dumps({"cpu": hardware.facts(), "threads": args.threads, "torch": torch.__version__, "synthesis": rows,
                                     "training_samples_per_s": training}, indent=1) + "\n")
     print(f"wrote {args.out}")
     return 0

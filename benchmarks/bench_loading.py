@@ -14,6 +14,7 @@ import platform
 import time
 from pathlib import Path
 
+from motionsynth import hardware
 from motionsynth.formats import load_directory
 from motionsynth.paths import dataset_dir
 
@@ -26,6 +27,7 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--out", default=str(Path(__file__).parent / "results" / "loading.json"))
     args = ap.parse_args()
+    print(hardware.describe(), flush=True)
     rows = []
     for name, desc in DATASETS.items():
         folder = dataset_dir(name, args.data_root)
@@ -42,7 +44,7 @@ def main() -> None:
             "mib": round(sum(f.stat().st_size for f in files) / 2**20, 1),
             "seconds": round(best, 2), "skipped_non_motion_files": len(report.skipped),
         })
-    result = {"machine": f"{platform.machine()}, {__import__('os').cpu_count()} cores, {platform.python_version()}",
+    result = {"cpu": hardware.facts(), "machine": f"{platform.machine()}, {__import__('os').cpu_count()} cores, {platform.python_version()}",
               "datasets": rows}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(result, indent=1))

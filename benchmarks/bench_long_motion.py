@@ -33,6 +33,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 
+from motionsynth import hardware
 from motionsynth.formats.expmap import read_cmu_expmap  # noqa: E402
 from motionsynth.paths import dataset_dir  # noqa: E402
 from motionsynth.synthesize import load  # noqa: E402
@@ -103,8 +104,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--data-root", default=None, metavar="DIR")
     ap.add_argument("--out", type=Path, default=REPO / "benchmarks" / "results" / "long_motion.json")
     args = ap.parse_args(argv)
+    print(hardware.describe(), flush=True)
     results = [measure(c, args.data_root) for c in (args.checkpoint or [None])]
-    report = {"benchmark": "long motions: speed over time and window hand-overs", "protocol": __doc__,
+    report = {"benchmark": "long motions: speed over time and window hand-overs", "protocol": __doc__, "cpu": hardware.facts(),
               "machine": f"{platform.machine()}, {__import__('os').cpu_count()} cores, Python "
                          f"{platform.python_version()}", "results": results}
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -19,6 +19,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from motionsynth import hardware
 import torch
 from torch.profiler import ProfilerActivity, profile, record_function
 
@@ -104,7 +105,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=None, help="also write the tables to this Markdown file")
     args = p.parse_args(argv)
     torch.set_num_threads(args.threads)
-    text = (f"torch {torch.__version__}, {args.threads} threads\n\n" + profile_training(args.rows) + "\n"
+    text = (f"torch {torch.__version__}; {hardware.describe()}\n\n" + profile_training(args.rows) + "\n"
             + profile_synthesis(args.rows))
     print(text)
     if args.out:

@@ -29,6 +29,7 @@ import os
 from pathlib import Path
 
 import numpy as np
+from motionsynth import hardware
 import torch
 
 from motionsynth.evaluation.validation import test_split
@@ -114,6 +115,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.threads:
         torch.set_num_threads(args.threads)
+    print(hardware.describe(), flush=True)
     for ckpt in args.checkpoint or ["cmu", "bandai"]:
         print(markdown(probe(ckpt, args.data_root, args.windows)), "\n", flush=True)
     return 0

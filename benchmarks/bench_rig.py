@@ -28,6 +28,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 
 import motionsynth  # noqa: E402
+from motionsynth import hardware
 from motionsynth import formats  # noqa: E402
 from motionsynth.formats.bvh import write_bvh_report  # noqa: E402
 from motionsynth.masks import parse_mask  # noqa: E402
@@ -50,6 +51,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--data-root", type=Path, default=Path(os.environ.get("MOTIONSYNTH_DATA", "../shared/data")))
     p.add_argument("--clips", type=int, default=12, help="Bandai test clips for the cross-model row")
     args = p.parse_args(argv)
+    print(hardware.describe(), flush=True)
     root = args.data_root
     bandai, cmu = motionsynth.load("bandai"), motionsynth.load("cmu")
     tmp = Path(tempfile.mkdtemp())

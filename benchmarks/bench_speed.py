@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Callable, Sequence
 
 import numpy as np
+from motionsynth import hardware
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # bench_train.py beside this file
@@ -227,6 +228,7 @@ def main() -> None:
     args = ap.parse_args()
     if args.threads:
         torch.set_num_threads(args.threads)
+    print(hardware.describe(), flush=True)
     res = run(args.checkpoint, args.data_root, [p for p in args.presets.split(",") if p],
               {"timed": args.steps, "warmup": args.warmup})
     print(res.text())

@@ -30,6 +30,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from motionsynth import hardware
 import torch
 
 from motionsynth.config import Config, preset, set_option
@@ -142,6 +143,7 @@ def main() -> None:
         ap.error("--steps and --rounds must be >= 1 and --warmup >= 0")
     if args.threads:
         torch.set_num_threads(args.threads)
+    print(hardware.describe(), flush=True)
     presets = [name.strip() for name in args.presets.split(",") if name.strip()]
     ours, theirs = [], []
     for turn in range(args.rounds):
@@ -170,7 +172,7 @@ def main() -> None:
             print(f"  {b['revision']}: batch {b['batch_size']}, {b['step_s_median']:.3f} s a step, "
                   f"{b['samples_per_s']:.1f} samples/s -> this tree {r['speedup']:.2f}x")
     result = {
-        "benchmark": "train_speed", "torch": torch.__version__, "threads": torch.get_num_threads(),
+        "benchmark": "train_speed", "cpu": hardware.facts(), "torch": torch.__version__, "threads": torch.get_num_threads(),
         "cpu_count": os.cpu_count(), "machine": platform.machine(), "processor": platform.processor() or None,
         "python": platform.python_version(), "time": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "results": rows,
         "note": "step s = median of next_batch + train_step; samples/s = batch size / step s; "

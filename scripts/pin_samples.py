@@ -4,7 +4,8 @@
 
 For each shipped checkpoint it stores, for fixed clips, masks and seeds: the samples of every task through the
 public API (one window and a multi-window request), the evaluation's batched path, and the loss logs of three
-training steps from a fixed seed. `tests/test_pinned.py` recomputes them and compares (1e-5 m on positions).
+training steps from a fixed seed. `tests/test_pinned.py` recomputes them and compares (1e-5 m on one-window
+positions; its TOLERANCE_M says where the two CPU kinds differ more).
 Each file also holds the SHA-256 of the weights it was made with: shipping new weights means running this script
 again in the same commit (the test fails until then). Otherwise it is run only by a commit that changes results
 on purpose and says so (as the bone-length projection did); a refactor never runs it.

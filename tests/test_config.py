@@ -2,7 +2,7 @@
 
 import pytest
 
-from motionsynth.config import preset, set_option
+from motionsynth.config import Config, as_option, preset, set_option
 
 
 def test_set_option_parses_each_type():
@@ -32,3 +32,19 @@ def test_set_option_errors_name_the_problem(assignment, words):
     cfg = preset("paper") if "w_speed" in assignment else preset("cpu")  # the paper preset: L1 on features
     with pytest.raises(ValueError, match=words.replace("(", r"\(")):
         set_option(cfg, assignment)
+
+
+def test_an_optional_switch_takes_auto_and_round_trips():
+    """``train.bf16`` is true, false or auto (None: the machine decides); `as_option` writes what `set_option`
+    reads back, and anything else is refused with the field named."""
+    cfg = preset("paper")
+    assert cfg.train.bf16 is False
+    set_option(cfg, "train.bf16=auto")
+    assert cfg.train.bf16 is None and as_option(cfg.train.bf16) == "auto"
+    set_option(cfg, "train.bf16=true")
+    assert cfg.train.bf16 is True
+    set_option(cfg, f"train.bf16={as_option(None)}")
+    assert cfg.train.bf16 is None
+    with pytest.raises(ValueError, match="train.bf16"):
+        set_option(cfg, "train.bf16=maybe")
+    assert Config.from_dict(cfg.to_dict()).train.bf16 is None

@@ -1,4 +1,5 @@
-"""The shipped checkpoints give the samples pinned in tests/data (scripts/pin_samples.py), to 1e-5 m.
+"""The shipped checkpoints give the samples pinned in tests/data (scripts/pin_samples.py): to 1e-5 m where the
+request is one window, to 2 mm where windows chain.
 
 A refactor must pass this unchanged; new weights are pinned again in the commit that ships them."""
 
@@ -25,6 +26,18 @@ def one_thread():
     torch.set_num_threads(before)
 
 
+#: Where the last bits in which CPUs' float arithmetic differs are amplified, a bound measured between the AMX
+#: machine that pinned the samples and an AVX2-only AMD EPYC (other kernels, other summation orders):
+#: - requests longer than a window (each window conditioned on the last one's frames): up to 0.27 mm (cmu
+#:   long_generate) and 0.081 mm (bandai long_predict). The bound still catches any change to the hand-over: a
+#:   linear cross-fade instead of the smoothstep moves them by 13.8-74.8 mm;
+#: - the evaluation's batched path (8 rows a forward pass, where oneDNN picks other kernels than for 2): up to
+#:   0.043 mm (bandai, its prediction window extrapolating 54 frames).
+#: Every one-window request through `complete` (the other keys) stays exact, to 1e-5 m, on both kinds.
+TOLERANCE_M = {"complete/long_predict": 2e-3, "complete/long_generate": 2e-3, "batch": 2.5e-4}
+EXACT_M = 1e-5
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(SHIPPED))
 def test_shipped_samples_are_the_pinned_ones(name, data_root, one_thread):
@@ -37,7 +50,12 @@ def test_shipped_samples_are_the_pinned_ones(name, data_root, one_thread):
             continue
         assert now[key].shape == pinned[key].shape, key
         worst = float(np.abs(now[key] - pinned[key]).max())
-        assert worst <= 1e-5, f"{name} {key}: samples moved by up to {worst * 1000:.4f} mm"
+        bound = TOLERANCE_M.get(key, EXACT_M)
+        assert worst <= bound, f"{name} {key}: samples moved by up to {worst * 1000:.4f} mm (bound {bound * 1000:g} mm)"
     assert list(now["train_log_names"]) == list(pinned["train_log_names"])
-    np.testing.assert_allclose(now["train_logs"], pinned["train_logs"], rtol=1e-5, atol=1e-6,
-                               err_msg=f"{name}: the first three training steps' losses changed")
+    # The first step's losses are one step's arithmetic (batch, networks, every loss term): exact. The next ones
+    # follow Adam's first update, which from fresh moments is lr * sign(gradient) on every weight, so gradients
+    # at rounding level decide whole steps: 2 % (bandai) to 39 % (cmu app_gen) apart between the two CPU kinds.
+    np.testing.assert_allclose(now["train_logs"][0], pinned["train_logs"][0], rtol=1e-5, atol=1e-6,
+                               err_msg=f"{name}: the first training step's losses changed")
+    assert np.isfinite(now["train_logs"]).all() and now["train_logs"].shape == pinned["train_logs"].shape

@@ -208,31 +208,69 @@ def test_temperature_zero_gives_one_motion(synth, clip):
 
 
 # ---------------------------------------------------------------------------------------------- long clips
-def seam_jumps(synth, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
-    """Velocity jumps (metres/frame) at every window seam and at every other frame of a motion.
-
-    The jump at frame t is ``|(p[t] - p[t-1]) - (p[t-1] - p[t-2])|`` averaged over joints. At a seam b
-    (`Synthesizer.seams`: frame b - 1 comes from the window before, frames b .. b + margin - 1 cross-fade into the
-    new one) the seam's jump is the largest over t = b .. b + margin, the whole hand-over. Returns the seams'
-    jumps and the jumps at every frame outside the hand-overs: the clip's own frame-to-frame changes."""
-    p = motion.positions.astype(np.float64)
-    v = np.diff(p, axis=0)  # v[t] = p[t + 1] - p[t]
-    accel = np.linalg.norm(v[1:] - v[:-1], axis=-1).mean(axis=1)  # accel[t - 2] is the jump at frame t
-    frames = np.clip(synth.seams(motion.num_frames)[:, None] + np.arange(synth.margin_frames + 1)[None], 2,
-                     motion.num_frames - 1)
-    inside = np.zeros(len(accel), bool)
-    inside[frames.ravel() - 2] = True
-    return accel[frames - 2].max(axis=1), accel[~inside]
+def frame_jumps(positions: np.ndarray) -> np.ndarray:
+    """(T,) velocity change at every frame, metres a frame: ``|(p[t] - p[t-1]) - (p[t-1] - p[t-2])|`` averaged
+    over joints; NaN where a frame it needs is missing (NaN) and at t < 2."""
+    v = np.diff(positions.astype(np.float64), axis=0)
+    jump = np.linalg.norm(v[1:] - v[:-1], axis=-1).mean(axis=1)
+    return np.concatenate([[np.nan, np.nan], jump])
 
 
-def test_sixty_seconds_have_no_seams(synth):
-    """A 60-second motion generated window by window shows no seam, measured against the clip's own
-    frame-to-frame velocity changes away from the hand-overs (see `seam_jumps`), with a floor of 1 mm/frame
-    (6 cm/s at 60 fps; nothing can be seen below that):
+def seam_added_jumps(synth, motion: Motion, windows: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """What the hand-overs add to a motion's velocity changes, beyond what its windows have by themselves.
 
-    - the median seam jumps no more than 3x the median change elsewhere;
-    - 90 % of the seams jump no more than 3x the 95th percentile of the changes elsewhere;
-    - no seam jumps more than 1.5x the largest change elsewhere (a seam is never the clip's worst pop)."""
+    ``windows``: each window's own synthesis (the (W, J, 3) positions it decoded, one sample), in order. Around
+    a seam b (`Synthesizer.seams`: frame b - 1 is the earlier window's, b .. b + margin - 1 cross-fade into the
+    later one's) the motion's jump at frame t is compared with the larger of the earlier window's own jump there
+    and the later window's (the later one only where all three frames are its own synthesis, not its context):
+    a seam pops where the blend moves faster than either window does. A window that is itself jerky at its end
+    is the model's doing, not the hand-over's. Returns, per seam, the largest added jump over t = b .. b +
+    margin, and the motion's jumps at every frame outside the hand-overs."""
+    T, M, W = motion.num_frames, synth.margin_frames, synth.window
+    lead, _, starts = synth._plan(np.zeros((T, synth.skeleton.num_joints), bool))
+    final = frame_jumps(motion.positions)
+
+    def own(i: int) -> np.ndarray:  # window i's synthesis on the clip's timeline, NaN elsewhere
+        track = np.full(motion.positions.shape, np.nan)
+        lo = starts[i] - lead
+        keep = slice(max(lo, 0), min(lo + W, T))
+        track[keep] = windows[i][keep.start - lo:keep.stop - lo]
+        return track
+
+    added, inside = [], np.zeros(T, bool)
+    for i, b in enumerate(synth.seams(T)):
+        earlier, later = frame_jumps(own(i)), frame_jumps(own(i + 1))
+        later[:b + 2] = np.nan  # frames b - 2 and b - 1 are the later window's context, not its synthesis
+        t = np.arange(b, min(b + M + 1, T))
+        added.append(np.nanmax(final[t] - np.fmax(earlier[t], later[t])))
+        inside[t] = True
+    return np.array(added), final[~inside & ~np.isnan(final)]
+
+
+def test_sixty_seconds_have_no_seams(monkeypatch):
+    """A 60-second motion generated window by window shows no seam: the hand-overs add little to the velocity
+    changes that the windows have by themselves (`seam_added_jumps`), with a floor of 1 mm/frame (6 cm/s at 60
+    fps; nothing can be seen below that):
+
+    - the median seam adds no more than the floor;
+    - 90 % of the seams add no more than half the 95th percentile of the motion's changes elsewhere;
+    - no seam adds more than 3/4 of the motion's largest change elsewhere.
+
+    Measured on seeds 0-2 (AMD EPYC, AVX2): medians -0.3 to 0.4 mm/frame, 90th percentiles 1.1-1.9, worst 4.7-19.7
+    against largest changes elsewhere of 47-84. A hard cut instead of the cross-fade adds medians of 21-34 mm/frame
+    and fails every bound. The motion's own jumps inside a window are the model's (a window of seed 0 moves its
+    root at 11 m/s for a few frames: 144 mm/frame by the seam's frames, all of it the earlier window's own), and
+    they differ between CPUs, whose last bits diverge over 111 chained windows."""
+    synth = load()  # its own, since its representation's decode is watched below
+    windows: list[np.ndarray] = []
+    decode = synth.representation.decode
+
+    def watched(result, positions, mask):
+        out = decode(result, positions, mask)
+        windows.append(out[0].copy())
+        return out
+
+    monkeypatch.setattr(synth.representation, "decode", watched)
     frames = int(60 * synth.fps)
     calls = []
     m = synth.generate("walking", frames=frames, samples=1, seed=0,
@@ -240,16 +278,16 @@ def test_sixty_seconds_have_no_seams(synth):
     assert m.num_frames == frames == 3600
     seams = synth.seams(frames)
     assert len(seams) > 50 and (np.diff(seams) > 0).all() and 2 <= seams[0] and seams[-1] < frames
-    assert len(calls) == len(seams) + 1 and calls[-1] == (len(calls), len(calls))
-    jump, elsewhere = seam_jumps(synth, m)
+    assert len(calls) == len(seams) + 1 == len(windows) and calls[-1] == (len(calls), len(calls))
+    added, elsewhere = seam_added_jumps(synth, m, windows)
     floor = 1e-3
-    found = (f"seam jumps (mm/frame): median {np.median(jump) * 1e3:.2f}, 90th percentile "
-             f"{np.percentile(jump, 90) * 1e3:.2f}, worst {jump.max() * 1e3:.2f} at frame {seams[int(jump.argmax())]}; "
-             f"elsewhere: median {np.median(elsewhere) * 1e3:.2f}, 95th percentile "
-             f"{np.percentile(elsewhere, 95) * 1e3:.2f}, largest {elsewhere.max() * 1e3:.2f}")
-    assert np.median(jump) <= max(3 * np.median(elsewhere), floor), found
-    assert np.percentile(jump, 90) <= max(3 * np.percentile(elsewhere, 95), floor), found
-    assert jump.max() <= max(1.5 * elsewhere.max(), floor), found
+    found = (f"seam-added jumps (mm/frame): median {np.median(added) * 1e3:.2f}, 90th percentile "
+             f"{np.percentile(added, 90) * 1e3:.2f}, worst {added.max() * 1e3:.2f} at frame "
+             f"{seams[int(added.argmax())]}; elsewhere: 95th percentile {np.percentile(elsewhere, 95) * 1e3:.2f}, "
+             f"largest {elsewhere.max() * 1e3:.2f}")
+    assert np.median(added) <= floor, found
+    assert np.percentile(added, 90) <= max(0.5 * np.percentile(elsewhere, 95), floor), found
+    assert added.max() <= max(0.75 * elsewhere.max(), floor), found
 
 
 def joint_speed(positions: np.ndarray) -> np.ndarray:

@@ -21,7 +21,7 @@ from motionsynth import checkpoint as ckpt
 from motionsynth.config import Config, preset
 from motionsynth.errors import CheckpointError
 from motionsynth.model import CVAE
-from motionsynth.train import Data, Dist, Trainer, prepare_data, record, resolve_fps, resume, save
+from motionsynth.train import Data, Dist, Trainer, prepare_data, record, resolve_bf16, resolve_fps, resume, save
 
 pytestmark = pytest.mark.slow  # every test reads the whole CMU training set (once per module)
 
@@ -491,18 +491,29 @@ def test_ddp_two_gloo_processes_match_one_process(data: Data, tmp_path: Path):
     # gradient is 0, and Adam turns the rounding noise left in it into steps of +-lr. It cannot change any output.
     dead = {f"model.decoder.blocks.{i}.conv1.bias" for i in range(4)}
     weights = [k for k in ref_states if not k.startswith("opt_") and k not in dead]
-    diff = max((r0["states"][k] - ref_states[k]).abs().max().item() for k in weights)
-    print(f"DDP vs one process: largest weight difference {diff:.2e}")
-    assert diff < 5e-5  # measured 9.6e-6 (losses 3.6e-7 relative, outputs 2.6e-6); a tenth of one Adam step
-    # and the trained networks compute the same function (dead biases included)
+    diff = torch.cat([(r0["states"][k] - ref_states[k]).abs().flatten() for k in weights]).double()
+    near = torch.quantile(diff, 0.999).item()
+    print(f"DDP vs one process: weight differences: 99.9th percentile {near:.2e}, largest {diff.max().item():.2e}")
+    # A tenth of one Adam step (lr 5e-4) for all but 0.1 % of the weights. The few beyond it are weights whose
+    # gradient is near rounding level, where Adam's normalised step turns summation-order noise into steps of
+    # up to +-lr: measured 21 of 525,372 weights over 5e-5 (AMD EPYC, AVX2; the largest 2.4e-4), against 9.6e-6
+    # for every weight on an AMX machine. Gradients that were not the global batch's (a rank dividing by its own
+    # count) would move most weights in other directions.
+    assert near < 5e-5
+    # and the trained networks compute the same function (dead biases included), to a small share of what the
+    # four steps changed in it: measured 2.6e-6 of ~1 on an AMX machine, 1.2e-3 on AMD EPYC (AVX2), where the few
+    # weights above moved by up to 2.4e-4; the steps themselves move the outputs by tenths.
     ddp_model = CVAE(single.model.cfg)
     ddp_model.load_state_dict({k[len("model."):]: v for k, v in r0["states"].items() if k.startswith("model.")})
+    untrained = Trainer(ddp_config(), data).model
     batch = single.next_batch()
     outputs = [m.eval().sample(batch["series"], batch["mask"], batch["action"], base=batch["base"],
-                               generator=torch.Generator().manual_seed(0)) for m in (ddp_model, single.model)]
+                               generator=torch.Generator().manual_seed(0)) for m in (ddp_model, single.model, untrained)]
     out_diff = (outputs[0] - outputs[1]).abs().max().item()
-    print(f"DDP vs one process: largest output difference {out_diff:.2e}")
-    assert out_diff < 1e-4
+    trained_by = (outputs[1] - outputs[2]).abs().max().item()
+    print(f"DDP vs one process: largest output difference {out_diff:.2e}; the steps moved the outputs by "
+          f"up to {trained_by:.2e}")
+    assert out_diff < 0.02 * trained_by
 
 
 def test_torchrun_cli_matches_one_process(small_root: Path, uninterrupted: Path, tmp_path: Path):
@@ -562,6 +573,55 @@ def test_a_checkpoint_names_the_code_its_run_started_with(data: Data, monkeypatc
     trainer = Trainer(tiny_config(), data)
     monkeypatch.setattr(ckpt, "code_revision", lambda: "bbbbbbb+dirty")
     assert record(trainer)["code_revision"] == "aaaaaaa"
+
+
+@pytest.mark.parametrize("units", [False, True])
+def test_the_cpu_preset_trains_in_bf16_only_where_the_cpu_has_bf16_units(data: Data, units: bool, tmp_path: Path,
+                                                                          monkeypatch: pytest.MonkeyPatch):
+    """``train.bf16`` left on auto (the cpu preset): bf16 autocast on a CPU with bf16 units, float32 without
+    (with no warning); the record says which ran and why, and keeps auto in its settings, so that a chain continued
+    on another CPU decides again there."""
+    import motionsynth.train as train_module
+
+    monkeypatch.setattr(train_module, "cpu_has_bf16_units", lambda: units)
+    cfg = tiny_config()
+    cfg.train.bf16 = None
+    assert preset("cpu").train.bf16 is None
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        trainer = Trainer(cfg, data)
+    assert trainer.bf16 is units
+    meta = record(trainer)
+    assert meta["precision"]["bf16"] is units and meta["config"]["train"]["bf16"] is None
+    assert meta["precision"]["reason"].startswith("auto: ") and ("has no bf16" in meta["precision"]["reason"]) != units
+    logs = trainer.train_step(trainer.next_batch())
+    assert all(np.isfinite(v) for v in logs.values())
+    if not units:  # the record's schema takes auto: the checkpoint loads as a synthesizer
+        from motionsynth.synthesize import load
+
+        assert load(save(trainer, tmp_path)).record["precision"]["bf16"] is False
+
+
+def test_an_explicit_bf16_setting_wins(monkeypatch: pytest.MonkeyPatch):
+    import motionsynth.train as train_module
+
+    monkeypatch.setattr(train_module, "cpu_has_bf16_units", lambda: True)
+    assert resolve_bf16(False, "cpu") == (False, "train.bf16=false as set")
+    assert resolve_bf16(None, "cpu")[0] is True
+    monkeypatch.setattr(train_module, "cpu_has_bf16_units", lambda: False)
+    assert resolve_bf16(True, "cpu") == (True, "train.bf16=true as set")
+    assert resolve_bf16(None, "cpu")[0] is False
+
+
+def test_cpu_has_bf16_units_reads_the_cpu_flags_where_torch_cannot_tell(monkeypatch: pytest.MonkeyPatch):
+    from motionsynth import hardware
+
+    for probe in ("_is_avx512_bf16_supported", "_is_amx_tile_supported"):
+        monkeypatch.delattr(torch.cpu, probe, raising=False)
+    monkeypatch.setattr(hardware, "cpu_flags", lambda: {"avx2", "fma"})
+    assert hardware.cpu_has_bf16_units() is False
+    monkeypatch.setattr(hardware, "cpu_flags", lambda: {"avx2", "avx512_bf16"})
+    assert hardware.cpu_has_bf16_units() is True
 
 
 def test_bf16_on_a_cpu_without_bf16_units_warns(data: Data, monkeypatch: pytest.MonkeyPatch):

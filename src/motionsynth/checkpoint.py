@@ -210,11 +210,11 @@ def _record_schema() -> Any:
     """The pydantic model of a synthesis checkpoint's record (built once, on first use: pydantic is imported only
     by the code that loads a synthesizer)."""
     from dataclasses import fields as dc_fields
-    from typing import Annotated, Optional
+    from typing import Annotated, Literal, Optional
 
     from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, create_model, model_validator
 
-    from motionsynth.config import ModelConfig, TrainConfig
+    from motionsynth.config import BACKBONES, ModelConfig, TrainConfig
     from motionsynth.motion import MAX_FPS, MIN_FPS
 
     # The bounds a network can be built with (and fit in memory: the paper's widths are 128/256, latent 256; a
@@ -222,7 +222,8 @@ def _record_schema() -> Any:
     bounds = {"window": dict(ge=MIN_WINDOW, le=65536, multiple_of=8), "num_joints": dict(ge=1, le=MAX_JOINTS),
               "latent_channels": dict(ge=1, le=4096), "num_actions": dict(ge=0, le=10_000),
               "num_styles": dict(ge=0, le=10_000), "time_channels": dict(ge=1, le=1024),
-              "attention_heads": dict(ge=1, le=MAX_WIDTH), "disc_width": dict(ge=1, le=4096)}
+              "attention_heads": dict(ge=1, le=MAX_WIDTH), "disc_width": dict(ge=1, le=4096),
+              "layers": dict(ge=1, le=64)}
     lenient = ConfigDict(extra="ignore")  # fields of other motionsynth versions are ignored, as Config.from_dict does
 
     def section(name: str, cls: type) -> type[BaseModel]:
@@ -230,9 +231,13 @@ def _record_schema() -> Any:
         spec = {}
         for f in dc_fields(cls):
             default = getattr(defaults, f.name)
-            kind = _field_type(default)
+            kind = _field_type(False if default is None and "bool" in str(f.type) else default)
+            if "None" in str(f.type):  # an optional switch (train.bf16): None leaves it to the machine
+                kind = Optional[kind]
             if f.name in bounds:
                 kind = Annotated[kind, Field(**bounds[f.name])]
+            if f.name == "backbone":
+                kind = Literal[BACKBONES]  # type: ignore[valid-type]
             if f.name == "widths":
                 width = Annotated[StrictInt, Field(ge=1, le=MAX_WIDTH)]
                 kind = Annotated[list[width], Field(min_length=2, max_length=2)]
@@ -256,7 +261,7 @@ def _record_schema() -> Any:
         @model_validator(mode="after")
         def _heads_split_the_width(self) -> "ConfigSection":
             m = self.model
-            if m.use_attention and m.widths[1] % m.attention_heads:
+            if (m.use_attention or m.backbone == "transformer") and m.widths[1] % m.attention_heads:
                 raise ValueError(f"model.widths[1] = {m.widths[1]} does not split into "
                                  f"{m.attention_heads} attention heads")
             return self

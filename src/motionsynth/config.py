@@ -6,6 +6,10 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from typing import Any
 
 
+#: The networks the encoder and decoder can be (`ModelConfig.backbone`).
+BACKBONES = ("conv", "transformer")
+
+
 @dataclass
 class ModelConfig:
     """Network sizes (see DESIGN.md, "The model"). ``num_joints`` and label counts come from the data."""
@@ -28,11 +32,23 @@ class ModelConfig:
     # The paper has it everywhere; off in the cpu preset, where it kept a small model from learning in the
     # few thousand steps a CPU affords (README, "Training").
     generator_spectral_norm: bool = True
+    # Not in the paper: the encoder and decoder as transformers over frames (one token a frame; AAM as adaptive
+    # layer norm) instead of 1D convolutions (motionsynth.transformer). widths[1] is their token width.
+    backbone: str = "conv"
+    layers: int = 4  # transformer layers in the encoder and in the decoder
+    # Not in the paper: the residual decoder's output scaled per entry by a learnt function of how far the nearest
+    # given entry of its joint lies and whether the joint is given at all, 0 on given entries
+    # (model.where_it_stands); the transformer also reads those features.
+    residual_gate: bool = False
 
     def __post_init__(self) -> None:
         self.widths = tuple(self.widths)
         if self.window % 8:
             raise ValueError(f"window must be divisible by 8 (three halvings), got {self.window}")
+        if self.backbone not in BACKBONES:
+            raise ValueError(f"backbone must be one of {', '.join(BACKBONES)}, got {self.backbone!r}")
+        if self.residual_gate and not self.residual:
+            raise ValueError("residual_gate scales the residual decoder's output: it needs residual=true")
 
 
 @dataclass
@@ -82,7 +98,10 @@ class TrainConfig:
     # The schedule follows ``steps``: a run resumed with a larger --steps goes back to the full rate until the
     # new last stretch.
     lr_decay_steps: int = 0
-    bf16: bool = False  # bf16 mixed precision (autocast) on GPUs and CPUs
+    # bf16 mixed precision (autocast). None = auto: on where the hardware multiplies bf16 natively (a CUDA GPU
+    # with bf16, a CPU with AVX-512 BF16 or AMX), float32 elsewhere: an AVX2-only CPU emulates bf16 at a
+    # small fraction of its float32 speed. `train.resolve_bf16` decides; an explicit true/false wins.
+    bf16: bool | None = False
 
     def __post_init__(self) -> None:
         self.betas = tuple(self.betas)
@@ -121,17 +140,17 @@ class Config:
 def preset(name: str) -> Config:
     """``paper``: the published sizes (T=128, widths 128/256, latent 256, batch 128, Adam 1e-4, betas (0, 0.999)).
     ``cpu``: a model that learns something real in an hour on one CPU core (T=64, widths 64/128, latent 32,
-    batch 128 under bf16 autocast, Adam 1e-3 betas (0.9, 0.999), residual decoder without spectral norm,
-    appearance on positions, canonical heading, lighter KL/adversarial weights; each choice measured in the
-    README, "Training"; batch 128 under bf16, which CPUs with bf16 units run fastest, in "Speed"). Until session 8
-    it trained at batch 32 in float32, as every shipped checkpoint so far did."""
+    batch 128 with bf16 autocast where the CPU has bf16 units and float32 elsewhere (``bf16=None``, see
+    `train.resolve_bf16`), Adam 1e-3 betas (0.9, 0.999), residual decoder without spectral norm, appearance on
+    positions, canonical heading, lighter KL/adversarial weights; each choice measured in docs/training.md).
+    The shipped checkpoints trained at batch 32 in float32 (their records' training commands say so)."""
     if name == "paper":
         return Config(preset="paper")
     if name == "cpu":
         return Config(
             model=ModelConfig(window=64, widths=(64, 128), latent_channels=32, disc_width=48, attention_heads=4,
                               residual=True, generator_spectral_norm=False),
-            train=TrainConfig(batch_size=128, bf16=True, lr=1e-3, betas=(0.9, 0.999), w_kl=5.0, w_adversarial=0.1,
+            train=TrainConfig(batch_size=128, bf16=None, lr=1e-3, betas=(0.9, 0.999), w_kl=5.0, w_adversarial=0.1,
                               w_feature_matching=0.5, w_classifier=0.1, appearance_unit_m=0.1,
                               canonical_heading=True, val_every=500, checkpoint_every=250, val_windows=128),
             preset="cpu",
@@ -161,7 +180,10 @@ def differences(cfg: Config, reference: Config, ignore: tuple[str, ...] = DATA_F
 
 
 def as_option(value: Any) -> str:
-    """A value as `set_option` reads it back (no spaces, so that a ``--set`` line pastes into a shell)."""
+    """A value as `set_option` reads it back (no spaces, so that a ``--set`` line pastes into a shell); None is
+    ``auto``, the value of an optional switch left to the machine (``train.bf16``)."""
+    if value is None:
+        return "auto"
     if isinstance(value, bool):
         return str(value).lower()
     if isinstance(value, (tuple, list)):
@@ -182,6 +204,12 @@ def set_option(cfg: Config, assignment: str) -> Config:
         raise ValueError(f"--set {assignment!r}: {section} has no field {name!r}; known: {', '.join(sorted(known))}")
     current = getattr(target, name)
     text = text.strip()
+    optional = "None" in str(known[name].type)  # e.g. `bf16: bool | None`, where None means auto
+    if optional and text.lower() in ("auto", "none"):
+        setattr(cfg, section, replace(target, **{name: None}))
+        return cfg
+    if current is None:  # an optional switch now on auto: parse by the type it takes otherwise
+        current = False if "bool" in str(known[name].type) else current
     try:
         if isinstance(current, bool):
             if text.lower() not in ("true", "false", "1", "0"):

@@ -196,6 +196,42 @@ def one_hot(index: torch.Tensor | None, classes: int, batch: int, device: torch.
     return out * valid[:, None].float()
 
 
+def where_it_stands(mask: torch.Tensor) -> torch.Tensor:
+    """(B, T, J) model mask (True = given) -> (B, 2J, T): per entry, how far the nearest given entry of its joint
+    lies, as ``log(1 + frames) / log(1 + T)`` (0 on given entries, 1 for a joint given nowhere), then whether the
+    joint is given anywhere in the window (1 / 0). What the decoder needs to keep its residual small next to
+    what is given (docs/design.md, "Beyond the paper")."""
+    B, T, J = mask.shape
+    given = mask.bool()
+    t = torch.arange(T, device=mask.device, dtype=torch.float32)[None, :, None].expand(B, T, J)
+    far = float(T)
+    last = torch.cummax(torch.where(given, t, torch.full_like(t, -far)), dim=1).values
+    nxt = torch.flip(torch.cummin(torch.flip(torch.where(given, t, torch.full_like(t, 2 * far)), [1]), dim=1).values,
+                     [1])
+    frames = torch.minimum(t - last, nxt - t).clamp(max=far)
+    anywhere = given.any(dim=1, keepdim=True).float().expand(B, T, J)
+    distance = torch.log1p(frames) / math.log1p(far)
+    return torch.cat([distance, anywhere], dim=2).transpose(1, 2)
+
+
+def residual_gate_network() -> nn.Module:
+    """The small per-entry network of `residual_gate`: 2 features -> 1, its last layer zero (a factor of 1)."""
+    net = nn.Sequential(nn.Linear(2, 16), nn.GELU(), nn.Linear(16, 1))
+    nn.init.zeros_(net[2].weight)
+    nn.init.zeros_(net[2].bias)
+    return net
+
+
+def residual_gate(gate: nn.Module, stands: torch.Tensor) -> torch.Tensor:
+    """(B, K, T) factor on the decoder's residual from (B, 2J, T) `where_it_stands` features: a learnt function
+    (``gate``, from `residual_gate_network`) of each entry's distance to the nearest given entry of its joint and
+    of whether the joint is given anywhere, in (0, 2), and 0 on given entries."""
+    J = stands.shape[1] // 2
+    per_entry = torch.stack([stands[:, :J], stands[:, J:]], dim=-1)  # (B, J, T, 2)
+    factor = 2 * torch.sigmoid(gate(per_entry).squeeze(-1)) * (stands[:, :J] > 0)  # (B, J, T)
+    return factor.repeat_interleave(3, dim=1)
+
+
 # ------------------------------------------------------------------------------------------------ networks
 class Encoder(nn.Module):
     """Shared encoder E: a (masked series, mask) pair -> features at T, T/2, T/4, T/8 and a diagonal Gaussian
@@ -258,6 +294,7 @@ class Decoder(nn.Module):
         # A learnable scale per output on the residual. It starts at 1: started near 0 (ReZero-style) it was
         # driven to 0 within a few hundred steps, before the decoder had learnt anything useful to add.
         self.residual_scale = nn.Parameter(torch.ones(len(specs))) if cfg.residual else None
+        self.gate = residual_gate_network() if cfg.residual and cfg.residual_gate else None
         # A light temporal smoothing of the last output (binomial [1, 2, 1] / 4), as the paper's decoder does.
         self.register_buffer("smooth_kernel", torch.tensor([0.25, 0.5, 0.25]).repeat(K, 1, 1), persistent=False)
 
@@ -276,11 +313,13 @@ class Decoder(nn.Module):
         return Condition(length, modulations, rows)
 
     def forward(self, z: torch.Tensor, visible: list[torch.Tensor], cond: "Condition",
-                base: torch.Tensor | None = None) -> list[torch.Tensor]:
+                base: torch.Tensor | None = None, stands: torch.Tensor | None = None) -> list[torch.Tensor]:
         """z (B, Z, T/8), visible = encoder features of the visible part, cond from `condition`, optional base
         (B, K, T) -> [(B, K, T/8), (B, K, T/4), (B, K, T/2), (B, K, T)]. With a base (the linear interpolation of
-        the given entries) each output is the down-sampled base plus a tanh residual."""
+        the given entries) each output is the down-sampled base plus a tanh residual, scaled by `residual_gate`
+        of ``stands`` ((B, 2J, T) from `where_it_stands`) with ``cfg.residual_gate``."""
         outputs: list[torch.Tensor] = []
+        gate = residual_gate(self.gate, stands) if self.gate is not None and stands is not None else None
         h = self.inp(z)
         for s, block in enumerate(self.blocks):  # s = 0..3 for T/8, T/4, T/2, T
             if s > 0:
@@ -292,6 +331,8 @@ class Decoder(nn.Module):
                 h = self.cross_attn[s](h, visible[3 - s])
             pose = torch.tanh(self.to_pose[s](act(h)))
             if base is not None:
+                if gate is not None:
+                    pose = pose * pool_time(gate, length)
                 pose = self.residual_scale[s] * pose + pool_time(base, length)
             outputs.append(pose)
         last = F.pad(outputs[-1], (1, 1), mode="replicate")
@@ -316,8 +357,17 @@ class CVAE(nn.Module):
     def __init__(self, cfg: ModelConfig):
         super().__init__()
         self.cfg = cfg
-        self.encoder = Encoder(cfg)
-        self.decoder = Decoder(cfg)
+        if cfg.backbone == "transformer":
+            # Imported here: the transformer module builds on this one's pieces (Condition, the helpers).
+            from motionsynth.transformer import TransformerDecoder, TransformerEncoder
+
+            self.encoder, self.decoder = TransformerEncoder(cfg), TransformerDecoder(cfg)
+        else:
+            self.encoder, self.decoder = Encoder(cfg), Decoder(cfg)
+
+    def stands(self, mask: torch.Tensor) -> torch.Tensor | None:
+        """`where_it_stands` of a (B, T, J) mask where the decoder reads it (``cfg.residual_gate``), else None."""
+        return where_it_stands(mask) if self.cfg.residual and self.cfg.residual_gate else None
 
     @staticmethod
     def channel_mask(mask: torch.Tensor) -> torch.Tensor:
@@ -354,13 +404,14 @@ class CVAE(nn.Module):
         out: dict[str, object] = {"prior": prior, "posterior": posterior}
         eps_q, eps_p = noise if noise is not None else (torch.randn_like(prior[0]), torch.randn_like(prior[0]))
         z_q = reparameterise(*posterior, eps_q)
+        stands = self.stands(mask)
         if not two_branch:
-            out["rec"] = self.decoder(z_q, visible, cond, base)
+            out["rec"] = self.decoder(z_q, visible, cond, base, stands)
             return out
         # Both branches in one decoder pass over 2B rows (fewer, larger ops; each row's result is its own)
         twice = lambda x: None if x is None else torch.cat([x, x])
         both = self.decoder(torch.cat([z_q, reparameterise(*prior, eps_p)]), [twice(v) for v in visible],
-                            Condition(cond.length, cond.modulations, twice(cond.rows)), twice(base))
+                            Condition(cond.length, cond.modulations, twice(cond.rows)), twice(base), twice(stands))
         out["rec"], out["gen"] = [y[:B] for y in both], [y[B:] for y in both]
         return out
 
@@ -394,7 +445,7 @@ class CVAE(nn.Module):
         z = mu + temperature * eps * torch.exp(0.5 * logvar)
         if condition is None:
             condition = self.decoder.condition(action, style, B, T, series.device)
-        out = self.decoder(z, feats, condition, base)[-1]
+        out = self.decoder(z, feats, condition, base, self.stands(mask))[-1]
         return m * series + (1 - m) * out
 
 

@@ -28,6 +28,7 @@ from motionsynth import checkpoint as ckpt
 from motionsynth import losses as L
 from motionsynth.config import Config
 from motionsynth.datasets import DATASET_FPS, WindowDataset, collect_labels, dataset_name, load_clips
+from motionsynth.hardware import cpu_has_bf16_units, cpu_name
 from motionsynth.masks import MaskSampler
 from motionsynth.model import CVAE, ActionClassifier, Discriminator, LatentBank
 from motionsynth.representation import Representation
@@ -118,10 +119,13 @@ class Trainer:
         if cfg.train.batch_size % self.ddp.world:
             raise ValueError(f"batch size {cfg.train.batch_size} does not split over {self.ddp.world} processes")
         mc, tc = cfg.model, cfg.train
+        # The precision this run trains in; the config keeps what was asked (None = auto), so that a chain
+        # continued with --init-from on another machine decides again there.
+        self.bf16, self.precision_reason = resolve_bf16(tc.bf16, self.device)
         if tc.bf16 and self.device.type == "cpu" and not cpu_has_bf16_units():
             warnings.warn("bf16 autocast on a CPU without bf16 units (AVX-512 BF16 or AMX) runs slower than "
-                          "float32 here: add --set train.bf16=false (the cpu preset turns bf16 on for CPUs that "
-                          "have them)", stacklevel=2)
+                          "float32 here: add --set train.bf16=auto (float32 on this CPU) or train.bf16=false",
+                          stacklevel=2)
         mc.num_joints = data.train.skeleton.num_joints
         mc.num_actions = len(data.labels.get("action", []))
         mc.num_styles = len(data.labels.get("style", []))
@@ -219,8 +223,7 @@ class Trainer:
         ``total``) averaged over the ranks."""
         tc = self.cfg.train
         self.model.train()
-        # bf16 on CPUs too: AMX / AVX-512 bf16 units run its matrix products several times faster than float32
-        autocast = torch.autocast(self.device.type, dtype=torch.bfloat16) if tc.bf16 else nullcontext()
+        autocast = torch.autocast(self.device.type, dtype=torch.bfloat16) if self.bf16 else nullcontext()
         # The generator's loss reads the critics but never trains them: their weights' gradients are not built
         with autocast, frozen(self.critic_modules):
             out = self.model_ddp(batch["series"], batch["mask"], batch["action"], batch["style"],
@@ -295,12 +298,21 @@ class Trainer:
         self.noise.set_state(tensors["rng.noise"])
 
 
-def cpu_has_bf16_units() -> bool:
-    """Whether this CPU multiplies bf16 in hardware (AVX-512 BF16 or AMX), where bf16 autocast pays; True where
-    this torch cannot tell (its probes are private), so that nobody is warned for nothing."""
-    checks = [getattr(torch.cpu, name, None) for name in ("_is_avx512_bf16_supported", "_is_amx_tile_supported")]
-    checks = [check for check in checks if check is not None]
-    return not checks or any(check() for check in checks)
+def resolve_bf16(requested: bool | None, device: torch.device | str) -> tuple[bool, str]:
+    """Whether to train under bf16 autocast, and why: an explicit ``requested`` wins; None (auto) turns it on
+    where the hardware multiplies bf16 natively (a CUDA GPU that supports it, a CPU with bf16 units) and leaves
+    float32 elsewhere, where emulated bf16 is many times slower (an AVX2-only CPU: 17.8 s against well under a
+    second a step of the cpu preset)."""
+    device = torch.device(device)
+    if requested is not None:
+        return bool(requested), f"train.bf16={str(bool(requested)).lower()} as set"
+    if device.type == "cuda":
+        native = torch.cuda.is_bf16_supported()
+        return native, f"auto: {torch.cuda.get_device_name(device)} {'supports' if native else 'lacks'} bf16"
+    if device.type == "cpu":
+        native = cpu_has_bf16_units()
+        return native, (f"auto: {cpu_name()} {'has' if native else 'has no'} bf16 units (AVX-512 BF16 / AMX)")
+    return False, f"auto: float32 on {device.type}"
 
 
 @contextmanager
@@ -440,6 +452,7 @@ def record(trainer: Trainer) -> dict[str, Any]:
         "step": trainer.step,
         "code_revision": trainer.code_revision,
         "data": trainer.cfg.data,
+        "precision": {"bf16": trainer.bf16, "reason": trainer.precision_reason, "cpu": cpu_name()},
         **({"initialised_from": trainer.lineage} if trainer.lineage else {}),
     }
 
@@ -537,6 +550,9 @@ def train(cfg: Config, run_dir: str | Path, data_root: str | Path | None = None,
                   + (" (weights only: fresh discriminators and optimiser moments)" if weights_only else ""))
     if resume_run and not (run_dir / "latest").is_file() and ddp.main:
         print(f"nothing to resume in {run_dir}; starting afresh")
+    if ddp.main:
+        print(f"precision: {'bf16 autocast' if trainer.bf16 else 'float32'} ({trainer.precision_reason}); "
+              f"{torch.get_num_threads()} thread(s) on {trainer.device}")
     writer = None
     if ddp.main:
         run_dir.mkdir(parents=True, exist_ok=True)

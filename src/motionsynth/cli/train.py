@@ -37,7 +37,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--minutes", type=float, default=None,
                    help="time budget: stop (with a validated checkpoint) after this many minutes of training")
     p.add_argument("--bf16", action="store_true", default=None,
-                   help="bf16 mixed precision (GPUs, and CPUs with bf16 units)")
+                   help="bf16 mixed precision even where the hardware emulates it (the cpu preset's default, "
+                        "auto, uses it where the GPU or CPU multiplies bf16 natively and float32 elsewhere)")
     p.add_argument("--device", default=None, help="cpu, cuda, cuda:1 (default: cuda when available)")
     p.add_argument("--out", required=True, metavar="RUN_DIR", help="run folder: checkpoints, logs, TensorBoard")
     p.add_argument("--resume", action="store_true", help="continue the run in RUN_DIR from its latest checkpoint")
