@@ -8,7 +8,7 @@ from typing import Any
 
 @dataclass
 class ModelConfig:
-    """Network sizes (see DESIGN.md, "The model"). ``num_joints`` and label counts come from the data."""
+    """Network sizes (see docs/design.md, "The model"). ``num_joints`` and label counts come from the data."""
 
     window: int = 128  # T, frames per window; divisible by 8
     num_joints: int = 38

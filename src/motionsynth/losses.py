@@ -1,4 +1,4 @@
-"""The training losses of the two-branch CVAE, one function each, named as in DESIGN.md, and the two objectives
+"""The training losses of the two-branch CVAE, one function each, named as in docs/design.md, and the two objectives
 that weigh them: `objective` (the generator's) and `critic_objective` (the discriminators' and classifier's).
 
 All reductions are means, so loss weights do not depend on batch size, window or joint count.
@@ -202,7 +202,7 @@ def completed(series: torch.Tensor, synthesised: torch.Tensor, m: torch.Tensor) 
 def objective(out: dict[str, Any], batch: dict[str, Any], tc: TrainConfig,
               space: Callable[[list[torch.Tensor]], list[torch.Tensor]], critics: Critics | None = None,
               share: Share = _one_process) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
-    """The generator's loss of one batch and its terms (DESIGN.md, "Training").
+    """The generator's loss of one batch and its terms (docs/design.md, "Training").
 
     Args:
         out: the CVAE's outputs (``rec``/``gen`` lists of (B, K, T_s) series, ``posterior``, ``prior``).

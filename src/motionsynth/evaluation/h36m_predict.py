@@ -51,7 +51,7 @@ H36M_SEED = 1234567890
 #: Windows per action of each variant: LTD's ``find_indices_srnn`` and HisRepItself's ``find_indices_256``.
 H36M_VARIANTS = {"ltd": 8, "hisrep": 256}
 #: Published figures (mm at 80, 160, 320, 400, 560, 1000 ms; 15-action averages, 256 windows an action, 50 given
-#: frames), from DESIGN.md ("Protocol facts"). Context only: other models, trained by their authors.
+#: frames), from docs/design.md ("Protocol facts"). Context only: other models, trained by their authors.
 H36M_PUBLISHED = {
     "HisRepItself (published)": (10.4, 22.6, 47.1, 58.3, 77.3, 112.1),
     "siMLPe (published)": (9.6, 21.7, 46.3, 57.3, 75.7, 109.4),
@@ -309,7 +309,7 @@ def _notes(synth, max_windows, n_in, actions) -> list[str]:
         f"Published figures (HisRepItself, siMLPe: 50 given frames, 256 windows an action) are context, not a "
         f"baseline of this run; this run gives {n_in} frames" + (" (compare with the 'hisrep' table)" if n_in == 50
                                                                  else ", so its figures are not like for like") +
-        ". PGBIG's Human3.6M figures are not listed: DESIGN.md does not give them and they were not checked here.",
+        ". PGBIG's Human3.6M figures are not listed: docs/design.md does not give them and they were not checked here.",
         f"The model (trained on {data!r}) is fed the protocol's own view of the given frames (root at the origin, "
         "no root rotation)" + (f" resampled from 25 to its {synth.fps:g} fps (linear in time, its frames ending on "
                                "the last given frame), its prediction interpolated back to 25 fps"

@@ -38,7 +38,7 @@ DLOW_TEST_SUBJECTS = H36M_SPLITS["h36m-dlow"][1]
 DLOW_KEPT_JOINTS = (0, 1, 2, 3, 6, 7, 8, 12, 13, 14, 15, 17, 18, 19, 25, 26, 27)
 DLOW_SCORED_JOINTS = DLOW_KEPT_JOINTS[1:]
 METRICS = ("APD", "ADE", "FDE", "MMADE", "MMFDE")
-#: Published ADE / FDE (metres), from DESIGN.md ("Protocol facts"). Context only: positions of another export.
+#: Published ADE / FDE (metres), from docs/design.md ("Protocol facts"). Context only: positions of another export.
 DLOW_PUBLISHED = {"DLow (published)": (0.425, 0.518), "GSPS (published)": (0.389, 0.496),
                   "HumanMAC (published)": (0.369, 0.480)}
 
@@ -161,7 +161,7 @@ def _notes(synth, samples, threshold, pool_stride, pool_size, data, max_windows)
         f"Multimodal ground truth: the futures of the test windows whose last given pose lies within {threshold} m "
         f"(DLow's rule and threshold): mean {sizes['mean']:.1f} futures a window (min {sizes['min']}, max "
         f"{sizes['max']}), the window itself included.",
-        "Published figures (DLow, GSPS, HumanMAC; ADE/FDE from DESIGN.md) are context, not like for like: their "
+        "Published figures (DLow, GSPS, HumanMAC; ADE/FDE from docs/design.md) are context, not like for like: their "
         "positions come from another export of the same captures (VideoPose3D's data_3d_h36m.npz, each subject's own "
         "skeleton), ours from the exp-map files' forward kinematics on the one published skeleton (Martinez et al.'s "
         "offsets), and their models were trained by their authors.",

@@ -1,7 +1,7 @@
 """Task masks: every motion task is a motion X (T, J, 3) with a mask M (T, J), True = given, False = to synthesise.
 
 Prediction, in-betweening, interpolation, limb repair, random recovery and generation differ only in the mask
-(the table in DESIGN.md, "The one idea"). This module holds
+(the table in docs/design.md, "The one idea"). This module holds
 
 - generators that return (T, J) bool arrays: `predict_mask`, `inbetween_mask`, `keyframe_mask`, `joints_mask`,
   `random_mask`, `empty_mask`, `full_mask`;
