@@ -4,7 +4,7 @@ frame and joint between the file's forward kinematics and the positions), and th
 
     .venv/bin/python benchmarks/bench_bvh_residual.py        # shipped cmu and bandai models, 2 samples, seed 0
 
-Rows (the README's table, "BVH comes out on the skeleton that went in"): Bandai ``walk_elderly_007`` (96 frames)
+Rows (the table in docs/api.md, "BVH comes out on the skeleton that went in"): Bandai ``walk_elderly_007`` (96 frames)
 completed by ``bandai`` on the input's layout (and with ``rigid=True``, and on the model's own layout, rotations
 only below the root); 5 s of generated walking by each model (the model's layout); CMU ``walking_1`` at 60 fps
 (160 frames) and at its own 120 Hz completed by ``cmu``.

@@ -26,7 +26,7 @@ class ModelConfig:
     residual: bool = False
     # Spectral normalisation in the encoder and decoder (the discriminators and classifier always have it).
     # The paper has it everywhere; off in the cpu preset, where it kept a small model from learning in the
-    # few thousand steps a CPU affords (README, "Training").
+    # few thousand steps a CPU affords (docs/training.md, "Presets").
     generator_spectral_norm: bool = True
 
     def __post_init__(self) -> None:
@@ -122,9 +122,9 @@ def preset(name: str) -> Config:
     """``paper``: the published sizes (T=128, widths 128/256, latent 256, batch 128, Adam 1e-4, betas (0, 0.999)).
     ``cpu``: a model that learns something real in an hour on one CPU core (T=64, widths 64/128, latent 32,
     batch 128 under bf16 autocast, Adam 1e-3 betas (0.9, 0.999), residual decoder without spectral norm,
-    appearance on positions, canonical heading, lighter KL/adversarial weights; each choice measured in the
-    README, "Training"; batch 128 under bf16, which CPUs with bf16 units run fastest, in "Speed"). Until session 8
-    it trained at batch 32 in float32, as every shipped checkpoint so far did."""
+    appearance on positions, canonical heading, lighter KL/adversarial weights; each choice measured in
+    docs/training.md, "Presets"; batch 128 under bf16, which CPUs with bf16 units run fastest, in docs/speed.md).
+    The shipped checkpoints were trained at batch 32 in float32: their records' ``training_command`` say so."""
     if name == "paper":
         return Config(preset="paper")
     if name == "cpu":

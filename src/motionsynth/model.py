@@ -255,8 +255,8 @@ class Decoder(nn.Module):
             # spectrally normalised layer cannot start at zero, hence the learnable scale below).
             for conv in self.to_pose:
                 nn.init.zeros_(conv.weight)
-        # A learnable scale per output on the residual. It starts at 1: started near 0 (ReZero-style) it was
-        # driven to 0 within a few hundred steps, before the decoder had learnt anything useful to add.
+        # A learnable scale per output on the residual. It starts at 1: a scale started near 0 (ReZero-style) is
+        # driven to 0 within a few hundred steps, before the decoder has learnt anything useful to add.
         self.residual_scale = nn.Parameter(torch.ones(len(specs))) if cfg.residual else None
         # A light temporal smoothing of the last output (binomial [1, 2, 1] / 4), as the paper's decoder does.
         self.register_buffer("smooth_kernel", torch.tensor([0.25, 0.5, 0.25]).repeat(K, 1, 1), persistent=False)
@@ -480,8 +480,8 @@ class LatentBank:
     aggregate posterior, which generation from nothing draws z from instead of the conditional prior.
 
     Why: with nothing given the conditional prior is one Gaussian that must cover the codes of every window and
-    action, so most of its mass lies between them, where the decoder returns a slow, average pose (README,
-    "Training"). A mixture of the training windows' own posteriors is the prior the decoder was trained
+    action, so most of its mass lies between them, where the decoder returns a slow, average pose (docs/model.md,
+    "Deviations from the paper"). A mixture of the training windows' own posteriors is the prior the decoder was trained
     against (VampPrior, Tomczak and Welling 2018, uses the same mixture with learnt pseudo-inputs).
 
     Tensors: ``mu``, ``logvar`` (N, Z, T/8); ``action``, ``style`` (N,) label indices, -1 = none.

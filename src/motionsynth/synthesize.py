@@ -66,7 +66,7 @@ class Synthesizer:
     context: int = 16  # frames of the previous window that condition the next one
     # Frames at each end of a window that another window redoes: a convolutional decoder sees only one side
     # there, so they are its least certain and must not condition the next window, which cross-fades from them
-    # to its own (a longer margin spreads the hand-over; README, "Training"). None = window // 4.
+    # to its own (a longer margin spreads the hand-over; docs/api.md). None = window // 4.
     margin: int | None = None
     # Posterior codes of training windows (see `LatentBank`): a window with nothing known (such as the first
     # window of a generation) draws z from them, not from the conditional prior. None (older checkpoints) = the
@@ -164,7 +164,7 @@ class Synthesizer:
                 - ``"model"``: the motion is resampled to the model's rate first (`Motion.resample`: every k-th
                   frame for an integer ratio), a mask spec is built at that length, a mask array at the input's
                   frames is mapped by nearest frame, and the samples stay at the model's rate with its frame
-                  count (what `complete` did before ``rate`` existed).
+                  count.
             joint_map: for a `Motion` on another humanoid rig than the model's skeleton (`motionsynth.rig`):
                 ``"auto"`` (joints matched by name), the path of a JSON map file ``{"user joint": "model joint" |
                 null}``, a dict of the same, or a `motionsynth.rig.JointMap`. The motion is moved onto the model's
@@ -627,7 +627,7 @@ class Synthesizer:
         before the given frames) draws z from the posterior codes of real windows with the requested labels:
         the conditional prior of an empty window is one wide Gaussian whose samples decode to a slow, average
         pose (see `LatentBank`). Windows with known frames keep the conditional prior: drawn from the bank too,
-        their motion would not follow on from those frames (README, "Training")."""
+        their motion would not follow on from those frames (docs/model.md, "Deviations from the paper")."""
         if self.latents is None or known.any():
             return None
         return tuple(t.to(self.device) for t in self.latents.draw(K, action, style, generator=generator))
