@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 # The shared data folder sits beside the checkout in development and CI; users set MOTIONSYNTH_DATA themselves.
 export MOTIONSYNTH_DATA ?= $(if $(wildcard ../shared/data),$(abspath ../shared/data),)
 
-.PHONY: setup test test-fast fuzz demo bench web clean
+.PHONY: setup test test-fast fuzz demo bench clean
 
 setup: $(VENV)/.installed
 
