@@ -12,7 +12,7 @@ BACKBONES = ("conv", "transformer")
 
 @dataclass
 class ModelConfig:
-    """Network sizes (see DESIGN.md, "The model"). ``num_joints`` and label counts come from the data."""
+    """Network sizes (see docs/design.md, "The model"). ``num_joints`` and label counts come from the data."""
 
     window: int = 128  # T, frames per window; divisible by 8
     num_joints: int = 38
@@ -30,7 +30,7 @@ class ModelConfig:
     residual: bool = False
     # Spectral normalisation in the encoder and decoder (the discriminators and classifier always have it).
     # The paper has it everywhere; off in the cpu preset, where it kept a small model from learning in the
-    # few thousand steps a CPU affords (README, "Training").
+    # few thousand steps a CPU affords (docs/training.md, "Presets").
     generator_spectral_norm: bool = True
     # Not in the paper: the encoder and decoder as transformers over frames (one token a frame; AAM as adaptive
     # layer norm) instead of 1D convolutions (motionsynth.transformer). widths[1] is their token width.
@@ -142,8 +142,9 @@ def preset(name: str) -> Config:
     ``cpu``: a model that learns something real in an hour on one CPU core (T=64, widths 64/128, latent 32,
     batch 128 with bf16 autocast where the CPU has bf16 units and float32 elsewhere (``bf16=None``, see
     `train.resolve_bf16`), Adam 1e-3 betas (0.9, 0.999), residual decoder without spectral norm, appearance on
-    positions, canonical heading, lighter KL/adversarial weights; each choice measured in docs/training.md).
-    The shipped checkpoints trained at batch 32 in float32 (their records' training commands say so)."""
+    positions, canonical heading, lighter KL/adversarial weights; each choice measured in docs/training.md,
+    "Presets", the speeds in docs/speed.md). The shipped checkpoints were trained at batch 32 in float32: their
+    records' ``training_command`` say so."""
     if name == "paper":
         return Config(preset="paper")
     if name == "cpu":
