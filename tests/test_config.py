@@ -3,6 +3,7 @@
 import pytest
 
 from motionsynth.config import preset, set_option
+from motionsynth.errors import ConfigError, MotionsynthError
 
 
 def test_set_option_parses_each_type():
@@ -30,5 +31,7 @@ def test_set_option_parses_each_type():
 ])
 def test_set_option_errors_name_the_problem(assignment, words):
     cfg = preset("paper") if "w_speed" in assignment else preset("cpu")  # the paper preset: L1 on features
-    with pytest.raises(ValueError, match=words.replace("(", r"\(")):
+    with pytest.raises(ConfigError, match=words.replace("(", r"\(")) as caught:
         set_option(cfg, assignment)
+    # The library's own error (the CLI prints it in one line), still a ValueError for callers that catch that.
+    assert isinstance(caught.value, MotionsynthError) and isinstance(caught.value, ValueError)

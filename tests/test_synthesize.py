@@ -372,3 +372,15 @@ def test_samples_keep_the_bone_lengths_of_the_request(synth, data_root):
     dev_raw = np.abs(synth.skeleton.bone_lengths(raw) - real)[..., 1:]
     assert np.median(dev_held) < 1e-3 and dev_held.max() < 0.05
     assert dev_raw.max() > 0.1 and dev_raw.max() > 5 * dev_held.max()
+
+
+def test_plan_refuses_windows_that_cannot_advance(synth):
+    """A window no longer than context + margin cannot move on to the next one: the planner says so at once
+    (it used to loop forever); a request that fits one window still plans."""
+    from dataclasses import replace
+
+    stuck = replace(synth, context=synth.window)  # margin_frames resolves to 0 here
+    assert stuck.margin_frames == 0
+    with pytest.raises(SynthesisError, match=rf"window of {synth.window} frames is no longer than its context"):
+        stuck.seams(synth.window + 1)
+    assert stuck.seams(synth.window).tolist() == []

@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field, fields, replace
 from typing import Any
 
+from motionsynth.errors import ConfigError
+
 
 @dataclass
 class ModelConfig:
@@ -171,31 +173,35 @@ def as_option(value: Any) -> str:
 
 def set_option(cfg: Config, assignment: str) -> Config:
     """Apply one ``section.field=value`` assignment (e.g. ``train.w_velocity=20``, ``model.use_aam=false``),
-    the value parsed as the field's type; errors name the known fields."""
+    the value parsed as the field's type.
+
+    Raises:
+        ConfigError: (a ValueError) naming the assignment, and the known fields when the field is unknown.
+    """
     key, sep, text = assignment.partition("=")
     section, _, name = key.strip().partition(".")
     target = {"model": cfg.model, "train": cfg.train}.get(section)
     if not sep or target is None or not name:
-        raise ValueError(f"--set {assignment!r}: expected model.FIELD=VALUE or train.FIELD=VALUE")
+        raise ConfigError(f"--set {assignment!r}: expected model.FIELD=VALUE or train.FIELD=VALUE")
     known = {f.name: f for f in fields(target)}
     if name not in known:
-        raise ValueError(f"--set {assignment!r}: {section} has no field {name!r}; known: {', '.join(sorted(known))}")
+        raise ConfigError(f"--set {assignment!r}: {section} has no field {name!r}; known: {', '.join(sorted(known))}")
     current = getattr(target, name)
     text = text.strip()
     try:
         if isinstance(current, bool):
             if text.lower() not in ("true", "false", "1", "0"):
-                raise ValueError(text)
+                raise ValueError(text)  # caught below, reported as the field's type
             value: Any = text.lower() in ("true", "1")
         elif isinstance(current, tuple):
             value = tuple(type(current[0])(v) for v in text.strip("()").split(","))
         else:
             value = type(current)(text)
     except (ValueError, IndexError):
-        raise ValueError(f"--set {assignment!r}: {text!r} is not a valid {type(current).__name__} "
-                         f"(now {current!r})") from None
+        raise ConfigError(f"--set {assignment!r}: {text!r} is not a valid {type(current).__name__} "
+                          f"(now {current!r})") from None
     try:  # through the dataclass, so that its own checks run
         setattr(cfg, section, replace(target, **{name: value}))
     except ValueError as e:
-        raise ValueError(f"--set {assignment!r}: {e}") from None
+        raise ConfigError(f"--set {assignment!r}: {e}") from None
     return cfg

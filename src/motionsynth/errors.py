@@ -55,5 +55,24 @@ class RenderError(MotionsynthError, ValueError):
     """A picture cannot be made: unknown output suffix, masks that do not fit the motions, bad layout."""
 
 
+class ConfigError(MotionsynthError, ValueError):
+    """A configuration override (``--set section.field=value``) names no field, or its value does not parse or fit."""
+
+
+class SizeLimitError(FormatError):
+    """A file describes more than a reader's limit allows (joints, nesting depth, channels per frame).
+
+    ``limit`` is the reader's keyword argument (``max_joints``, ...), ``value`` its value and ``found`` what the
+    file holds (``"line 9: more than 1024 joints"``), so that a caller with limits of its own (the web app) can
+    name its own setting instead of the keyword.
+    """
+
+    def __init__(self, path: object, found: str, limit: str, value: int):
+        super().__init__(f"{path}: {found}, more than the limit {limit}={value} (pass a larger {limit}= to read it)")
+        self.found = found
+        self.limit = limit
+        self.value = value
+
+
 #: What the CLI and the web app report as the user's error: ours, and files that are missing or are folders.
 USER_ERRORS: tuple[type[Exception], ...] = (MotionsynthError, FileNotFoundError, IsADirectoryError)

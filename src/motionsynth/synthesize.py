@@ -485,6 +485,10 @@ class Synthesizer:
         overlap by ``context + margin`` frames: window i + 1 is conditioned on ``context`` frames of window i
         that lie at least ``margin`` frames before its end, and re-synthesises the ``margin`` frames after them,
         cross-fading from window i's draft of those frames to its own.
+
+        Raises:
+            SynthesisError: the request needs more than one window but a window is no longer than ``context`` +
+                ``margin``, so that the next window could not start later than the one before.
         """
         W, C, M = self.window, self.context, self.margin_frames
         T = mask.shape[0]
@@ -494,6 +498,11 @@ class Synthesizer:
         if T <= W:
             lead = min(lead, W - T)
             return lead, W - T - lead, [0]
+        if W - C - M <= 0:  # each window starts W - C - M frames after the one before: it must advance
+            raise SynthesisError(f"a request of {T} frames needs several windows, but the model's window of {W} "
+                                 f"frames is no longer than its context ({C}) plus margin ({M}), so windows cannot "
+                                 "advance; give the synthesizer a smaller context (or margin), or ask for at most "
+                                 f"{W} frames")
         total = T + lead + trail
         starts, s = [0], 0
         while s + W < total:

@@ -74,11 +74,12 @@ def run(args: argparse.Namespace) -> int:
     if args.bf16:
         cfg.train.bf16 = True
     from motionsynth.config import set_option
+    from motionsynth.errors import ConfigError
 
     for assignment in args.set:
         try:
             set_option(cfg, assignment)
-        except ValueError as e:
+        except ConfigError as e:
             raise CLIError(str(e)) from None  # one line, exit code 2, as every usage error
     if args.minutes is not None and not args.minutes > 0:
         raise CLIError(f"--minutes must be a positive number of minutes, got {args.minutes:g}")
