@@ -48,6 +48,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from motionsynth.errors import RigError
+from motionsynth.formats.records import loads_record
 from motionsynth.skeleton import Skeleton, ancestors, children_of, topological_order
 
 #: What ``joint_map=`` accepts besides a `JointMap`: ``"auto"``, a path to a JSON map file, or a dict.
@@ -701,10 +702,11 @@ def load_joint_map_file(path: str | Path) -> dict:
     if not path.is_file():
         raise RigError(f"{path}: no such joint map file (joint_map takes 'auto', a JSON file or a dict)")
     try:
-        record = json.loads(path.read_text(encoding="utf-8-sig"))
-    except (ValueError, OSError, UnicodeDecodeError) as e:
+        text = path.read_text(encoding="utf-8-sig")
+    except (ValueError, OSError) as e:  # ValueError: not UTF-8
         raise RigError(f"{path}: not a JSON joint map ({e}); expected {{\"user joint\": \"model joint\", ...}}") \
             from None
+    record = loads_record(text, path, 'JSON joint map {"user joint": "model joint", ...}', error=RigError)
     if not isinstance(record, dict):
         raise RigError(f"{path}: a joint map must be a JSON object {{\"user joint\": \"model joint\", ...}}, got "
                        f"{type(record).__name__}")

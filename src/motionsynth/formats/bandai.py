@@ -8,12 +8,12 @@ JSON beside each (``{"content": i, "style": k}``) indexes the label lists ``../c
 from __future__ import annotations
 
 import functools
-import json
 import re
 from pathlib import Path
 from typing import NamedTuple
 
 from motionsynth.formats.expmap import FormatError
+from motionsynth.formats.records import loads_record
 
 #: The joints of its BVH files (without the static ``joint_Root``), and the name the reader gives that skeleton.
 JOINTS = ("Hips", "Spine", "Chest", "Neck", "Head", "Shoulder_L", "UpperArm_L", "LowerArm_L", "Hand_L",
@@ -41,14 +41,15 @@ def labels(path: str | Path) -> dict[str, str]:
     ``{}`` for other files.
 
     Raises:
-        FormatError: the JSON beside the file is unreadable or indexes outside the label lists.
+        FormatError: the JSON beside the file is unreadable, nested deeper than a label file can be
+            (`motionsynth.formats.records.MAX_JSON_DEPTH`), or indexes outside the label lists.
     """
     path = Path(path)
     side = path.with_suffix(".json")
     cfg = path.parent.parent / "cfg"
     if side.is_file() and (cfg / "content_label.txt").is_file() and (cfg / "style_label.txt").is_file():
+        record = loads_record(side.read_text(encoding="utf-8"), side, "Bandai-Namco label file")
         try:
-            record = json.loads(side.read_text(encoding="utf-8"))
             content, style = int(record["content"]), int(record["style"])
         except (ValueError, KeyError, TypeError) as e:
             raise FormatError(f"{side}: expected {{\"content\": i, \"style\": k}} ({e})") from None

@@ -41,6 +41,7 @@ from scipy.spatial.transform import Rotation
 
 from motionsynth.formats import bandai
 from motionsynth.formats.expmap import FormatError
+from motionsynth.formats.records import loads_record
 from motionsynth.motion import MAX_FPS, MIN_FPS, Motion
 from motionsynth.skeleton import Skeleton, children_of, derive_parts
 
@@ -501,15 +502,16 @@ def read_labels_file(path: str | Path) -> dict[str, str] | None:
     """The labels in ``<name>.labels.json`` beside a BVH file, None if there is none.
 
     Raises:
-        FormatError: the side file is not a JSON object of strings.
+        FormatError: the side file is not a JSON object of strings (or nests deeper than any label file).
     """
     side = labels_path(path)
     if not side.is_file():
         return None
     try:
-        record = json.loads(side.read_text(encoding="utf-8"))
-    except (ValueError, OSError) as e:
+        text = side.read_text(encoding="utf-8")
+    except (ValueError, OSError) as e:  # ValueError: not UTF-8
         raise FormatError(f"{side}: not a JSON object of labels ({e})") from None
+    record = loads_record(text, side, "JSON object of labels")
     if not isinstance(record, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in record.items()):
         raise FormatError(f"{side}: expected a JSON object of label names to strings, e.g. "
                           '{"action": "walk", "style": "elderly"}')
