@@ -63,12 +63,12 @@ class SizeLimitError(FormatError):
     """A file describes more than a reader's limit allows (joints, nesting depth, channels per frame).
 
     ``limit`` is the reader's keyword argument (``max_joints``, ...), ``value`` its value and ``found`` what the
-    file holds (``"line 9: more than 1024 joints"``), so that a caller with limits of its own (the web app) can
+    file holds (``"line 9: the hierarchy has over 1024 joints"``), so that a caller with limits of its own (the web app) can
     name its own setting instead of the keyword.
     """
 
     def __init__(self, path: object, found: str, limit: str, value: int):
-        super().__init__(f"{path}: {found}, more than the limit {limit}={value} (pass a larger {limit}= to read it)")
+        super().__init__(f"{path}: {found}; the limit is {limit}={value} (pass a larger {limit}= to read it)")
         self.found = found
         self.limit = limit
         self.value = value

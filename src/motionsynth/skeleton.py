@@ -17,6 +17,11 @@ from motionsynth.errors import SkeletonError
 
 #: The body parts every skeleton must name, so that part masks work on all of them.
 BODY_PARTS = ("left_arm", "right_arm", "left_leg", "right_leg", "torso", "head", "upper_body", "lower_body")
+#: Default limits of the readers of skeletons from files (`motionsynth.formats.bvh.read_bvh`, ``read_arrays``): far
+#: beyond real rigs (CMU's files have 31 joints, game rigs with fingers and faces some hundreds, nested a few dozen
+#: deep), low enough that an absurd file is refused at once.
+MAX_JOINTS = 4096
+MAX_DEPTH = 2048  # levels: a lone root is 1, a chain of n joints n
 
 
 
@@ -247,6 +252,14 @@ def topological_order(parents: Sequence[int]) -> list[int]:
     for j in order:  # the list grows while it is walked
         order.extend(children.get(j, ()))
     return order
+
+
+def depth_of(parents: Sequence[int]) -> int:
+    """The levels of a tree given by its parent list (a lone root: 1; a chain of n joints: n), in linear time."""
+    level = [0] * len(parents)
+    for j in topological_order(parents):
+        level[j] = 1 if parents[j] < 0 else level[parents[j]] + 1
+    return max(level, default=0)
 
 
 def children_of(parents: Sequence[int]) -> list[list[int]]:

@@ -18,9 +18,10 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from motionsynth.errors import SizeLimitError
 from motionsynth.formats.expmap import FormatError
 from motionsynth.motion import Motion, check_frame_rate
-from motionsynth.skeleton import Skeleton, SkeletonError, derive_parts
+from motionsynth.skeleton import MAX_DEPTH, MAX_JOINTS, Skeleton, SkeletonError, depth_of, derive_parts
 
 _RESERVED = {"positions", "fps", "skeleton", "labels", "mask", "source", "format"}
 # What numpy and zipfile raise on truncated or corrupt bytes (a header numpy's parser chokes on included).
@@ -82,7 +83,8 @@ def write_json(motion: Motion, path: str | Path, decimals: int = 5) -> Path:
 
 
 def read_arrays(path: str | Path, skeleton: Skeleton | str | Path | None = None, fps: float | None = None,
-                labels: Mapping[str, str] | None = None) -> Motion:
+                labels: Mapping[str, str] | None = None, *, max_joints: int = MAX_JOINTS,
+                max_depth: int = MAX_DEPTH) -> Motion:
     """Read joint positions from ``.npz`` or ``.npy``.
 
     Args:
@@ -93,12 +95,15 @@ def read_arrays(path: str | Path, skeleton: Skeleton | str | Path | None = None,
             optional: guessed from the names). Overrides the skeleton stored in a motionsynth ``.npz``.
         fps: required for users' arrays (frames per second); overrides the stored rate.
         labels: labels to attach (default the stored ones).
+        max_joints, max_depth: most joints, and deepest nesting (a lone root is level 1), of the motion's
+            skeleton (the BVH reader's defaults).
     Returns:
         The motion; a stored mask is in ``motion.extras["mask"]``.
     Raises:
         FormatError: the file is truncated or corrupt, needs pickle (object arrays are never unpickled), holds
             no usable positions (at least one frame, finite numbers), a bad ``fps`` / ``skeleton`` / ``labels`` /
             ``mask`` entry, or a user array comes without skeleton or fps. The message names the file and entry.
+        SizeLimitError: (a FormatError) the skeleton is past ``max_joints`` or ``max_depth``.
     """
     path = Path(path)
     stored_skeleton = stored_fps = None
@@ -175,6 +180,7 @@ def read_arrays(path: str | Path, skeleton: Skeleton | str | Path | None = None,
         rate = stored_fps
     else:
         raise FormatError(f"{path}: the array carries no frame rate: pass fps=... (CLI: --fps N)")
+    _check_skeleton_size(sk, path, max_joints, max_depth)
     if sk.num_joints != positions.shape[1]:
         raise FormatError(f"{path}: {positions.shape[1]} joints in the array but skeleton {sk.name!r} has "
                           f"{sk.num_joints}")
@@ -182,6 +188,16 @@ def read_arrays(path: str | Path, skeleton: Skeleton | str | Path | None = None,
         raise FormatError(f"{path}: mask has shape {extras['mask'].shape}, positions {positions.shape[:2]}")
     return Motion(positions, sk, float(rate), labels=dict(labels) if labels is not None else stored_labels,
                   source=source, format=fmt, extras=extras)
+
+
+def _check_skeleton_size(skeleton: Skeleton, path: Path, max_joints: int, max_depth: int) -> None:
+    """`SizeLimitError` naming the file when the skeleton has more joints or levels than the limits."""
+    if skeleton.num_joints > max_joints:
+        raise SizeLimitError(path, f"skeleton {skeleton.name!r} has {skeleton.num_joints} joints", "max_joints",
+                             max_joints)
+    depth = depth_of(skeleton.parents)
+    if depth > max_depth:
+        raise SizeLimitError(path, f"skeleton {skeleton.name!r} nests {depth} levels deep", "max_depth", max_depth)
 
 
 def _reason(e: BaseException) -> str:

@@ -39,17 +39,21 @@ from typing import Mapping, Sequence
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from motionsynth.errors import SizeLimitError
 from motionsynth.formats import bandai
 from motionsynth.formats.expmap import FormatError
 from motionsynth.formats.records import loads_record
 from motionsynth.motion import MAX_FPS, MIN_FPS, Motion
-from motionsynth.skeleton import Skeleton, children_of, derive_parts
+from motionsynth.skeleton import MAX_DEPTH, MAX_JOINTS, Skeleton, children_of, derive_parts
 
 #: Metres per file unit, by name.
 UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001, "inch": 0.0254}
 _CHANNELS = {c.lower(): c for c in ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")}
 # (x, y, z) of a right-handed Z-up file -> (x, z, -y): right-handed, Y up.
 _Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+#: Default limit of :func:`read_bvh` on the values per frame line (its joint and depth limits are the skeleton
+#: readers', `motionsynth.skeleton.MAX_JOINTS` and ``MAX_DEPTH``): six channels on every joint.
+MAX_CHANNELS = 6 * MAX_JOINTS
 
 
 # ============================================================================================== hierarchy
@@ -107,7 +111,8 @@ class BVHHierarchy:
 
 # ============================================================================================== reading
 def read_bvh(path: str | Path, labels: Mapping[str, str] | None = None, unit: str | float = "auto",
-             up: str = "y", keep_static_root: bool = False) -> Motion:
+             up: str = "y", keep_static_root: bool = False, *, max_joints: int = MAX_JOINTS,
+             max_depth: int = MAX_DEPTH, max_channels: int = MAX_CHANNELS) -> Motion:
     """Read a BVH file into joint positions in metres, right-handed, Y up.
 
     Args:
@@ -122,22 +127,31 @@ def read_bvh(path: str | Path, labels: Mapping[str, str] | None = None, unit: st
         up: the file's up axis, ``"y"`` or ``"z"`` (right-handed Z up is turned into right-handed Y up).
         keep_static_root: keep a ROOT that never moves and only carries a translating child (see the module
             docstring); by default it is dropped from the skeleton.
+        max_joints: most ROOT, JOINT and End Site entries the hierarchy may have.
+        max_depth: deepest nesting of entries (the ROOT is level 1, each JOINT or End Site one below the entry
+            it is in).
+        max_channels: most channels (values per frame line) over all joints.
+            The hierarchy is checked against the limits while it is parsed, so that a file past one is refused
+            after reading no more than the limit's worth of it.
     Returns:
         A :class:`Motion` with ``format="bvh"`` and ``extras["bvh_hierarchy"]``, the parsed
         :class:`BVHHierarchy`.
     Raises:
         FormatError: naming the file and line of any malformed part (missing brace, unknown channel, wrong
             number of values on a frame line, NaN, a Frames count that does not match the lines).
+        SizeLimitError: (a FormatError) the hierarchy is past ``max_joints``, ``max_depth`` or ``max_channels``;
+            names the line and the limit.
     """
     path = Path(path)
     if up not in ("y", "z"):
         raise ValueError(f"up must be 'y' or 'z', got {up!r}")
+    limits = _HierarchyLimits(max_joints, max_depth, max_channels)
     text = path.read_text(encoding="utf-8-sig", errors="replace")  # -sig: a byte-order mark (Windows) is dropped
     lines = text.splitlines()
     motion_line = next((i for i, line in enumerate(lines) if line.strip().upper() == "MOTION"), None)
     if motion_line is None:
         raise FormatError(f"{path}: no MOTION line (the file must have a HIERARCHY then a MOTION section)")
-    joints = _parse_hierarchy(path, lines[:motion_line])
+    joints = _parse_hierarchy(path, lines[:motion_line], limits)
     channels, frame_time, frame_lines = _parse_motion(path, lines, motion_line,
                                                       sum(len(j.channels) for j in joints))
 
@@ -174,30 +188,60 @@ def _tokens(line: str) -> list[str]:
     return re.findall(r"[{}]|[^\s{}]+", line)
 
 
-def _parse_hierarchy(path: Path, lines: Sequence[str]) -> list[BVHJoint]:
+@dataclass(frozen=True)
+class _HierarchyLimits:
+    """What :func:`read_bvh` accepts of a hierarchy (its ``max_*`` arguments)."""
+
+    max_joints: int
+    max_depth: int
+    max_channels: int
+
+    def __post_init__(self) -> None:
+        for name, value in vars(self).items():
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise ValueError(f"{name} must be a positive whole number, got {value!r}")
+
+
+class _TokenStream:
+    """The hierarchy's tokens with their (1-based) line numbers, split off line by line as the parser asks for
+    them: a file past a limit is refused without tokenising the rest of it."""
+
+    def __init__(self, lines: Sequence[str]):
+        self._tokens = ((tok, no) for no, line in enumerate(lines, start=1) for tok in _tokens(line))
+        self._next = next(self._tokens, None)
+        self.last_line = 1  # the line of the last token taken (where "the file ends" when nothing is left)
+
+    def peek(self) -> tuple[str, int] | None:
+        return self._next
+
+    def take(self) -> tuple[str, int] | None:
+        token = self._next
+        if token is not None:
+            self.last_line = token[1]
+            self._next = next(self._tokens, None)
+        return token
+
+
+def _parse_hierarchy(path: Path, lines: Sequence[str], limits: _HierarchyLimits) -> list[BVHJoint]:
     """ROOT/JOINT/End Site entries in file order, from the lines before MOTION."""
-    stream = [(tok, no) for no, line in enumerate(lines, start=1) for tok in _tokens(line)]
-    pos = 0
+    stream = _TokenStream(lines)
     joints: list[BVHJoint] = []
+    num_channels = 0
 
     def err(msg: str, lineno: int) -> FormatError:
         return FormatError(f"{path}: line {lineno}: {msg}")
 
     def take(what: str) -> tuple[str, int]:
-        nonlocal pos
-        if pos >= len(stream):
-            last = stream[-1][1] if stream else 1
-            raise err(f"file ends inside the hierarchy; expected {what}", last)
-        tok, no = stream[pos]
-        pos += 1
-        return tok, no
+        token = stream.take()
+        if token is None:
+            raise err(f"file ends inside the hierarchy; expected {what}", stream.last_line)
+        return token
 
     def rest_of_line(lineno: int) -> list[str]:
-        nonlocal pos
         out = []
-        while pos < len(stream) and stream[pos][1] == lineno and stream[pos][0] != "{":
-            out.append(stream[pos][0])
-            pos += 1
+        while (token := stream.peek()) is not None and token[1] == lineno and token[0] != "{":
+            out.append(token[0])
+            stream.take()
         return out
 
     def floats(n: int, what: str, lineno: int) -> list[float]:
@@ -222,6 +266,12 @@ def _parse_hierarchy(path: Path, lines: Sequence[str]) -> list[BVHJoint]:
         tok, no = take("'{'")
         if tok != "{":
             raise err(f"expected '{{' to open {name!r}, found {tok!r}", no)
+        if len(joints) >= limits.max_joints:
+            raise SizeLimitError(path, f"line {opened_at}: the hierarchy has over {limits.max_joints} joints "
+                                       "(ROOT, JOINT and End Site entries)", "max_joints", limits.max_joints)
+        if len(stack) >= limits.max_depth:
+            raise SizeLimitError(path, f"line {opened_at}: the hierarchy nests deeper than {limits.max_depth} "
+                                       "levels", "max_depth", limits.max_depth)
         stack.append({"name": name, "parent": parent, "opened_at": opened_at, "end_site": end_site,
                       "index": len(joints), "offset": None, "channels": None})
         opened_lines.append(opened_at)
@@ -236,11 +286,12 @@ def _parse_hierarchy(path: Path, lines: Sequence[str]) -> list[BVHJoint]:
         joints[b["index"]] = BVHJoint(name, b["parent"], tuple(b["offset"]), b["channels"] or (), end_site)
 
     def parse_blocks() -> None:
+        nonlocal num_channels
         while stack:
             b = stack[-1]
             name, end_site = b["name"], b["end_site"]
-            if pos >= len(stream):
-                raise err(f"missing '}}' closing {name!r} (opened at line {b['opened_at']})", stream[-1][1])
+            if stream.peek() is None:
+                raise err(f"missing '}}' closing {name!r} (opened at line {b['opened_at']})", stream.last_line)
             tok, no = take("'}'")
             key = tok.upper()
             if tok == "}":
@@ -269,6 +320,10 @@ def _parse_hierarchy(path: Path, lines: Sequence[str]) -> list[BVHJoint]:
                     names.append(canonical)
                 if len(set(names)) != len(names):
                     raise err(f"joint {name!r} lists a channel twice: {' '.join(names)}", nno)
+                num_channels += n
+                if num_channels > limits.max_channels:
+                    raise SizeLimitError(path, f"line {nno}: the hierarchy has over {limits.max_channels} "
+                                               "channels", "max_channels", limits.max_channels)
                 b["channels"] = tuple(names)
             elif key == "JOINT" and not end_site:
                 child = " ".join(rest_of_line(no))
@@ -296,8 +351,8 @@ def _parse_hierarchy(path: Path, lines: Sequence[str]) -> list[BVHJoint]:
         raise err("ROOT without a name", no)
     open_block(root_name, -1, no)
     parse_blocks()
-    if pos < len(stream):
-        tok, no = stream[pos]
+    if (token := stream.peek()) is not None:
+        tok, no = token
         if tok == "}":
             raise err("one '}' too many after the ROOT's block", no)
         raise err(f"unexpected {tok!r} after the ROOT's block (one ROOT per file)", no)
