@@ -471,3 +471,43 @@ def test_the_editors_model_check_takes_a_rig_through_the_automatic_map(bandai, r
     out = run_job(bandai, Job(task="complete", samples=1, motion=rig, mask=mask, seed=0))
     assert out[0].skeleton.joint_names == rig.skeleton.joint_names
     assert np.array_equal(out[0].positions[mask], rig.positions[mask])
+
+
+def test_anchors_are_the_nearest_mapped_joint_above_else_the_first_below():
+    """`JointMap.anchor` (found in two passes over the tree) is what walking up, then breadth first down, from every
+    joint finds, on random trees and mapped sets."""
+    from motionsynth.rig import _nearest_mapped
+    from motionsynth.skeleton import children_of
+
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        J = int(rng.integers(1, 25))
+        parents = [-1] + [int(rng.integers(0, j)) for j in range(1, J)]
+        mapped = rng.random(J) < rng.random()
+        above, below = _nearest_mapped(parents, mapped)
+        children = children_of(parents)
+        for j in range(J):
+            queue, first = list(children[j]), -1
+            for k in queue:
+                if mapped[k]:
+                    first = k
+                    break
+                queue.extend(children[k])
+            assert above[j] == next((a for a in ancestors(parents, j)[1:] if mapped[a]), -1)
+            assert below[j] == first
+
+
+def test_a_rig_thousands_deep_is_mapped_in_linear_time():
+    """A chain 3,000 deep whose names match nothing (an upload can be that deep): every joint looks for a mapped
+    joint below it, which took 10 s when each look walked the tree again; now well under a second."""
+    import time
+
+    from motionsynth.formats import CMU_SKELETON
+    from motionsynth.skeleton import derive_parts
+
+    names, parents = [f"j{i}" for i in range(3000)], [-1] + list(range(2999))
+    rig = Skeleton("chain", names, parents, np.full((3000, 3), 0.01, np.float32), derive_parts(names, parents))
+    start = time.perf_counter()
+    jm = auto_joint_map(rig, CMU_SKELETON, strict=False)
+    assert time.perf_counter() - start < 1.0
+    assert (jm.anchor == -1).all()  # nothing mapped: nothing carries them

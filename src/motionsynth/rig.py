@@ -49,7 +49,7 @@ import numpy as np
 
 from motionsynth.errors import RigError
 from motionsynth.formats.records import loads_record
-from motionsynth.skeleton import Skeleton, ancestors, children_of, topological_order
+from motionsynth.skeleton import Skeleton, ancestors, children_of, levels_of, topological_order
 
 #: What ``joint_map=`` accepts besides a `JointMap`: ``"auto"``, a path to a JSON map file, or a dict.
 AUTO = "auto"
@@ -226,25 +226,10 @@ class JointMap:
             if uom[j] < 0 and p >= 0 and lengths[j] < ZERO_BONE and (uom[p] >= 0 or derived[p] >= 0):
                 derived[j] = p if uom[p] >= 0 else derived[p]
         object.__setattr__(self, "derived", derived)
-        anchor = np.full(Ju, -1, np.int64)
         mapped = mou >= 0
-        for j in range(Ju):
-            if mapped[j]:
-                anchor[j] = j
-                continue
-            up = next((a for a in ancestors(self.user.parents, j)[1:] if mapped[a]), None)
-            anchor[j] = up if up is not None else self._mapped_below(j)
-        object.__setattr__(self, "anchor", anchor)
-
-    def _mapped_below(self, j: int) -> int:
-        """The first mapped joint found breadth first below ``j`` (-1: none)."""
-        children = children_of(self.user.parents)
-        queue = list(children[j])
-        for k in queue:
-            if self.model_of_user[k] >= 0:
-                return k
-            queue.extend(children[k])
-        return -1
+        above, below = _nearest_mapped(self.user.parents, mapped)
+        anchor = np.where(mapped, np.arange(Ju), np.where(above >= 0, above, below))
+        object.__setattr__(self, "anchor", anchor.astype(np.int64))
 
     # ------------------------------------------------------------------ facts
     @property
@@ -554,7 +539,7 @@ def auto_joint_map(user: Skeleton, model: Skeleton, where: str = "", strict: boo
 
     def by_part(parts, skeleton, skip):
         table: dict[tuple, list[int]] = {}
-        depth = [len(ancestors(skeleton.parents, j)) for j in range(skeleton.num_joints)]
+        depth = levels_of(skeleton.parents)  # len(ancestors(j)) for every joint, in one pass
         for j, (side, part) in enumerate(parts):
             if part is not None and not skip(j):
                 table.setdefault((side, part), []).append(j)
@@ -694,6 +679,29 @@ def joint_map_from_dict(mapping: Mapping, user: Skeleton, model: Skeleton, sourc
     if len(kept) != len(by_model):
         raise RigError(f"{where}{notes[0]}")
     return JointMap(user, model, pairs, source)
+
+
+def _nearest_mapped(parents: Sequence[int], mapped: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For every joint, the nearest mapped joint above it (its parent, else the parent's, ...) and the first mapped
+    one found breadth first below it (-1: none), in two passes over the tree: linear in the joints, where a walk
+    from every joint would cost joints x depth (an uploaded rig may be thousands deep)."""
+    order = topological_order(parents)  # breadth first from the root, children in index order
+    above = np.full(len(parents), -1, np.int64)
+    for j in order:
+        p = parents[j]
+        if p >= 0:
+            above[j] = p if mapped[p] else above[p]
+    # Breadth first below j visits j's descendants in the tree's breadth-first order, so the first mapped one is
+    # the mapped descendant that comes first in `order`.
+    rank = np.empty(len(parents), np.int64)
+    rank[order] = np.arange(len(order))
+    first = np.full(len(parents), len(parents), np.int64)  # rank of the first mapped joint below (J: none)
+    for j in reversed(order):
+        p = parents[j]
+        if p >= 0:
+            first[p] = min(first[p], rank[j] if mapped[j] else first[j])
+    below = np.asarray(order + [-1], np.int64)[first]  # rank J is the -1 after the last joint
+    return above, below
 
 
 def load_joint_map_file(path: str | Path) -> dict:

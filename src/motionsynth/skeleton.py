@@ -254,12 +254,17 @@ def topological_order(parents: Sequence[int]) -> list[int]:
     return order
 
 
-def depth_of(parents: Sequence[int]) -> int:
-    """The levels of a tree given by its parent list (a lone root: 1; a chain of n joints: n), in linear time."""
+def levels_of(parents: Sequence[int]) -> list[int]:
+    """Every joint's level in its tree (a root: 1, its children: 2, ...), in linear time."""
     level = [0] * len(parents)
     for j in topological_order(parents):
         level[j] = 1 if parents[j] < 0 else level[parents[j]] + 1
-    return max(level, default=0)
+    return level
+
+
+def depth_of(parents: Sequence[int]) -> int:
+    """The levels of a tree given by its parent list (a lone root: 1; a chain of n joints: n), in linear time."""
+    return max(levels_of(parents), default=0)
 
 
 def children_of(parents: Sequence[int]) -> list[list[int]]:
