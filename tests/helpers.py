@@ -5,6 +5,16 @@ from __future__ import annotations
 import time
 
 
+def api_client(app, **kwargs):
+    """A TestClient that reaches the web app the way its own page does: by a loopback name (the app refuses other
+    Host names) and with the app's access token."""
+    from fastapi.testclient import TestClient
+
+    token = app.state.access.token
+    headers = {"Authorization": f"Bearer {token}"} if token else {}
+    return TestClient(app, base_url="http://127.0.0.1", headers=headers, **kwargs)
+
+
 def wait_for_job(client, job_id: str, timeout: float = 20.0) -> dict:
     """Poll the web API's ``/api/jobs/ID`` until the job is done, failed or cancelled; its last status."""
     deadline = time.monotonic() + timeout

@@ -14,7 +14,7 @@ import re
 import numpy as np
 import pytest
 
-from helpers import wait_for_job
+from helpers import api_client, wait_for_job
 from motionsynth.errors import SynthesisError
 from motionsynth.formats.expmap import read_cmu_expmap
 from motionsynth.masks import parse_mask
@@ -264,12 +264,10 @@ def test_the_editor_returns_samples_at_the_uploads_rate_with_named_downloads(syn
     and its mask in its frame numbers (the page plays every motion by time at its own rate); downloads are named
     <clip>_<task>_<seed>_sample<k>."""
     pytest.importorskip("fastapi")
-    from fastapi.testclient import TestClient
-
     from motionsynth.web import create_app
 
     source = read_cmu_expmap(data_root / CMU_WALK)
-    with TestClient(create_app(synth, data_root=data_root)) as client:
+    with api_client(create_app(synth, data_root=data_root)) as client:
         r = client.post("/api/motions", files={"file": ("walking_1.txt", (data_root / CMU_WALK).read_bytes(),
                                                         "application/octet-stream")})
         assert r.status_code == 201, r.text

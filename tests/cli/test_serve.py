@@ -60,13 +60,48 @@ def test_serve_refuses_bad_arguments_in_one_line(argv, words, capsys):
     assert words in capsys.readouterr().err
 
 
-def test_serve_warns_when_listening_beyond_this_machine(monkeypatch, capsys):
+@pytest.fixture
+def no_models(monkeypatch):
+    """`serve` with no shipped models and uvicorn.run recording its app instead of serving it."""
     fake = types.ModuleType("motionsynth.synthesize")
     fake.load = lambda checkpoint=None: None
     fake.SHIPPED = {}
     monkeypatch.setitem(sys.modules, "motionsynth.synthesize", fake)
     import uvicorn
 
-    monkeypatch.setattr(uvicorn, "run", lambda *a, **kw: None)
-    assert main(["serve", "--host", "0.0.0.0"]) == 0
-    assert "no login" in capsys.readouterr().err
+    ran: dict = {}
+    monkeypatch.setattr(uvicorn, "run", lambda app, host, port, **kw: ran.update(app=app, host=host, port=port))
+    return ran
+
+
+def test_serve_prints_the_address_with_a_fresh_token_and_answers_to_loopback_names(no_models, capsys):
+    assert main(["serve", "--port", "8124"]) == 0
+    access = no_models["app"].state.access
+    assert access.token and len(access.token) >= 32
+    assert f"http://127.0.0.1:8124/?token={access.token}" in capsys.readouterr().err
+    assert access.hosts == {"localhost", "127.0.0.1", "::1"}
+    assert main(["serve"]) == 0 and no_models["app"].state.access.token != access.token  # one per launch
+
+
+def test_serve_beyond_this_machine_keeps_the_token_and_adds_the_names_given(no_models, capsys):
+    assert main(["serve", "--host", "0.0.0.0", "--allow-host", "Studio.Example.com", "--allow-host",
+                 "10.0.0.7"]) == 0
+    access = no_models["app"].state.access
+    assert access.token and {"studio.example.com", "10.0.0.7", "localhost"} <= access.hosts
+    err = capsys.readouterr().err
+    assert f"?token={access.token}" in err and "share it only with your team" in err and "--allow-host" in err
+    assert main(["serve", "--host", "192.168.1.20"]) == 0
+    assert "192.168.1.20" in no_models["app"].state.access.hosts  # the address it listens on
+
+
+def test_serve_without_a_token_beyond_this_machine_is_refused_saying_how(no_models, capsys):
+    assert main(["serve", "--host", "0.0.0.0", "--no-token"]) == 2
+    err = capsys.readouterr().err
+    assert "refusing to serve on 0.0.0.0 without a token" in err and "--trusted-network" in err
+    assert "app" not in no_models
+    assert main(["serve", "--host", "0.0.0.0", "--no-token", "--trusted-network"]) == 0
+    assert no_models["app"].state.access.token is None
+    assert "no token: anyone who can reach this port" in capsys.readouterr().err
+    assert main(["serve", "--no-token"]) == 0  # on loopback: the Host and Origin checks still hold
+    assert no_models["app"].state.access.token is None
+    assert main(["serve", "--trusted-network"]) == 2 and "only applies with --no-token" in capsys.readouterr().err

@@ -12,11 +12,11 @@ from urllib.parse import quote
 
 import numpy as np
 import pytest
-from fastapi.testclient import TestClient
 from hypothesis import given
 from hypothesis import strategies as st
 
 from fuzzlib import bvh_documents, cases, count, json_values, tiny_motion
+from helpers import api_client
 from motionsynth.baselines import linear_interpolation
 from motionsynth.formats.arrays import write_npz
 from motionsynth.formats.bvh import write_bvh
@@ -57,7 +57,7 @@ def client(tmp_path_factory):
     empty = tmp_path_factory.mktemp("no-data")
     app = create_app(Interpolator(), data_root=empty, limits=Limits(max_frames=2000, max_upload_bytes=2**20),
                      temp_parent=tmp_path_factory.mktemp("web-tmp"))
-    with TestClient(app, raise_server_exceptions=True) as c:
+    with api_client(app, raise_server_exceptions=True) as c:
         c.tmp = tmp_path_factory.mktemp("web-files")
         c.motion_id = None
         yield c

@@ -11,10 +11,10 @@ import zipfile
 
 import numpy as np
 import pytest
-from fastapi.testclient import TestClient
 from safetensors.torch import load_file, save_file
 
 from fuzzlib import tiny_checkpoint, tiny_motion
+from helpers import api_client
 from motionsynth import checkpoint as ckpt
 from motionsynth.cli import main
 from motionsynth.errors import CheckpointError, FormatError
@@ -71,7 +71,7 @@ def test_npy_header_that_numpys_parser_chokes_on(tmp_path):
     (tmp_path / "header.npy").write_bytes(bytes(raw))
     with pytest.raises(FormatError, match=r"header\.npy: not a readable numpy"):
         read_arrays(tmp_path / "header.npy", skeleton=tiny_motion(1).skeleton, fps=30)
-    with TestClient(create_app(None, data_root=tmp_path)) as client:
+    with api_client(create_app(None, data_root=tmp_path)) as client:
         r = client.post("/api/motions", files={"file": ("header.npy", bytes(raw))})
     assert r.status_code == 400 and r.json()["detail"].startswith("file: header.npy is not a valid .npy"), r.text
 
@@ -420,7 +420,7 @@ def test_server_strict_types_in_requests(tmp_path):
         def generate(self, action, **kw):
             return [tiny_motion(kw.get("frames", 10))]
 
-    with TestClient(create_app(Double(), data_root=tmp_path)) as client:
+    with api_client(create_app(Double(), data_root=tmp_path)) as client:
         buf = io.BytesIO()
         write_npz(tiny_motion(10), tmp_path / "m.npz")
         buf.write((tmp_path / "m.npz").read_bytes())

@@ -124,7 +124,8 @@ def repo_root() -> Path:
 # ---------------------------------------------------------------------------------------------- browser tests
 @contextmanager
 def running_server(app):
-    """uvicorn on 127.0.0.1 and a free port, in a thread; yields the base URL."""
+    """uvicorn on 127.0.0.1 and a free port, in a thread; yields the page's address with the app's access token
+    (``http://127.0.0.1:PORT/?token=...``, what `motionsynth serve` prints)."""
     import uvicorn
 
     with socket.socket() as s:
@@ -139,7 +140,7 @@ def running_server(app):
             raise RuntimeError("uvicorn did not start within 20 s")
         time.sleep(0.05)
     try:
-        yield f"http://127.0.0.1:{port}"
+        yield app.state.access.page_url(f"http://127.0.0.1:{port}")
     finally:
         server.should_exit = True
         thread.join(timeout=15)

@@ -15,9 +15,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fastapi.testclient import TestClient
 
-from helpers import wait_for_job
+from helpers import api_client, wait_for_job
 from motionsynth import formats
 from motionsynth.masks import parse_mask
 from motionsynth.motion import Motion
@@ -53,7 +52,7 @@ def tiny_bvh(frames: int = 40) -> str:
 @contextmanager
 def serve(synthesizer=None, **kwargs):
     app = create_app(synthesizer, **kwargs)
-    with TestClient(app) as client:
+    with api_client(app) as client:
         client.app_state = app.state
         yield client
 
@@ -464,7 +463,7 @@ def test_files_stay_in_the_servers_temp_folder_which_is_removed_at_shutdown(tmp_
     assert workdir.parent == system_tmp and workdir.is_dir()
     big = tiny_bvh(7000).encode()  # > 1 MB, past the size where form parsers spill to disk
     assert len(big) > 2**20
-    with TestClient(app) as client:
+    with api_client(app) as client:
         mid = upload(client, "big.bvh", big).json()["id"]
         job = client.post("/api/jobs", json={"motion_id": mid, "mask": "predict:100"}).json()
         status = wait_for_job(client, job["id"])

@@ -47,7 +47,7 @@ def drive_editor(browser, url: str, demo_id: str, tmp_path: Path, job_timeout_s:
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
     page.set_default_timeout(30_000)  # generous: CI machines may be busy
     try:
-        page.goto(url + "/", timeout=60_000)
+        page.goto(url, timeout=60_000)
         page.wait_for_function(f"[...document.querySelectorAll('#demo-select option')]"
                                f".some(o => o.value === 'demo:{demo_id}')")
         page.select_option("#demo-select", value=f"demo:{demo_id}")
@@ -178,7 +178,7 @@ def test_editor_shows_a_clear_error_for_a_bad_upload(browser, live_server, doubl
     with live_server(app) as url:
         page = browser.new_page()
         try:
-            page.goto(url + "/", timeout=60_000)
+            page.goto(url, timeout=60_000)
             page.wait_for_function("document.querySelector('#model-status').textContent.includes('Model')")
             page.set_input_files("#file-input", str(bad))
             toast = page.locator(".toast.error")

@@ -67,7 +67,7 @@ class Editor:
         self.page.on("pageerror", lambda e: self.errors.append(str(e)))
         self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
         self.page.set_default_timeout(30_000)
-        self.page.goto(url + "/", timeout=60_000)
+        self.page.goto(url, timeout=60_000)
         self.page.wait_for_function("window.motionsynthEditor && "
                                     "document.querySelector('#model-status').textContent.includes('Model')")
 

@@ -17,6 +17,12 @@ masks sent and received always count the input's frames; generated samples are a
 downloads as ``<clip>_<task>_<seed>_sample<k>.bvh`` (or ``.npz``). Files are only ever written inside one folder
 made with ``tempfile.mkdtemp`` (uploads while they are parsed, downloads while they are written), which is removed
 when the app shuts down. Every client error is a 4xx answer whose ``detail`` names the field at fault.
+
+Only the editor's own page gets in (`motionsynth.web.security`): requests must name the server by one of its own
+names (``Host``), changes must come from its own origin (``Origin``), and the API wants the per-launch access
+token (``Authorization: Bearer TOKEN``, or ``?token=``; 401 without). An upload's skeleton is bounded
+(``Limits.max_joints``, ``max_depth``, ``max_channels``, stated in ``GET /api/info``), so that reading it and
+mapping it onto the models costs time linear in its size; a bigger one is a 413 naming the limit.
 """
 
 from __future__ import annotations
@@ -37,7 +43,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from fastapi import FastAPI, HTTPException, Query, Request
+from fastapi import APIRouter, Depends, FastAPI, HTTPException, Query, Request
 from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
 from fastapi.openapi.docs import get_swagger_ui_html
@@ -46,12 +52,13 @@ from fastapi.staticfiles import StaticFiles
 from starlette.concurrency import run_in_threadpool
 from swagger_ui_bundle import swagger_ui_path
 
-from motionsynth.errors import USER_ERRORS
+from motionsynth.errors import USER_ERRORS, SizeLimitError
 from motionsynth.motion import Motion
 from motionsynth.web import schemas
 from motionsynth.web.demos import DemoEntry, find_demo_clips
 from motionsynth.web.jobs import Job, JobManager
 from motionsynth.web.models import ModelEntry, ModelRegistry, ModelUnavailable
+from motionsynth.web.security import Access, AccessMiddleware, token_dependency
 from motionsynth.web.uploads import (UploadError, check_npy_header, check_npz_size, discard, receive_upload)
 
 log = logging.getLogger("motionsynth.web")
@@ -69,6 +76,19 @@ class Limits:
     max_motions: int = 256  # motions kept in memory; the oldest are dropped first ...
     max_motion_bytes: int = 2 * 2**30  # ... also once their positions take more than this
     max_jobs: int = 64
+    # An uploaded skeleton's size: what mapping it onto the models costs grows with joints x depth.
+    max_joints: int = 1024
+    max_depth: int = 256  # levels of the tree (a lone root: 1; a BVH's End Sites count)
+    max_channels: int = 6 * 1024  # BVH values per frame
+
+    def reader_limits(self, fmt: str) -> dict[str, int]:
+        """The size limits as the reader of ``fmt`` (`motionsynth.formats.FORMATS`) takes them; readers of
+        fixed skeletons (exp-map tables, AMASS) take none."""
+        if fmt == "bvh":
+            return {"max_joints": self.max_joints, "max_depth": self.max_depth, "max_channels": self.max_channels}
+        if fmt in ("npz", "npy"):
+            return {"max_joints": self.max_joints, "max_depth": self.max_depth}
+        return {}
 
 
 @dataclass
@@ -191,9 +211,13 @@ def _load_motion_file(path: Path, limits: Limits, display: str) -> Motion:
     elif path.suffix == ".npy":
         check_npy_header(path, limits.max_unpacked_bytes, display)
     try:
-        motion = formats.load(path)
+        fmt = formats.detect_format(path)
+        motion = formats.load(path, format=fmt, **limits.reader_limits(fmt))
     except MemoryError:
         raise UploadError(413, f"file: {display} describes more data than the server can hold") from None
+    except SizeLimitError as e:  # named by the server's setting, not the reader's keyword
+        raise UploadError(413, f"file: {display}: {e.found}; this server takes at most {e.value} "
+                               f"(limits.{e.limit} in GET /api/info)") from None
     except USER_ERRORS as e:
         raise UploadError(400, f"file: cannot read {display}: {_without_path(str(e), path, display)}") from None
     except Exception as e:  # a reader bug (tests/fuzz hunts them): still the file's 400, never a 500
@@ -231,7 +255,7 @@ def _validation_message(errors: list[dict[str, Any]]) -> str:
 # ---------------------------------------------------------------------------------------------- the app
 def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
                data_root: str | os.PathLike | None = None, limits: Limits = Limits(),
-               temp_parent: str | os.PathLike | None = None) -> FastAPI:
+               temp_parent: str | os.PathLike | None = None, access: Access | None = None) -> FastAPI:
     """The editor's app.
 
     Args:
@@ -244,6 +268,9 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
             ``$MOTIONSYNTH_DATA``; no demos when neither is set).
         limits: sizes and counts a request may ask for.
         temp_parent: where to make the server's temporary folder (default: the system's).
+        access: who the server answers (`motionsynth.web.security`): the names it goes by and its access token.
+            Default: loopback names and a fresh token, which is ``app.state.access.token``
+            (``app.state.access.page_url("http://127.0.0.1:8000")`` is the page's address with it).
     """
     from motionsynth import __version__
 
@@ -293,6 +320,11 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
     app.state.jobs = jobs
     app.state.models = registry
     app.state.limits = limits
+    access = access if access is not None else Access()
+    app.state.access = access
+    app.add_middleware(AccessMiddleware, access=access)  # Host and Origin, before any route
+    # Every /api route needs the token; the page's own files carry nothing private and load without it.
+    api = APIRouter(dependencies=[Depends(token_dependency(access.token))] if access.token else [])
     # If the app is dropped without a shutdown (a test that never started it), the folder still goes.
     weakref.finalize(app, shutil.rmtree, workdir, True)
 
@@ -321,19 +353,22 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
                                    swagger_favicon_url="/docs-assets/favicon-32x32.png")
 
     # ------------------------------------------------------------------ info
-    @app.get("/api/info", response_model=schemas.ServerInfo, tags=["info"])
+    @api.get("/api/info", response_model=schemas.ServerInfo, tags=["info"])
     def info() -> schemas.ServerInfo:
         return schemas.ServerInfo(version=__version__, synthesizer=_synth_info(registry.default),
                                   models=registry.infos(), demos=len(demos),
                                   limits=schemas.LimitsInfo(max_upload_bytes=limits.max_upload_bytes,
                                                             max_frames=limits.max_frames,
-                                                            max_samples=limits.max_samples))
+                                                            max_samples=limits.max_samples,
+                                                            max_joints=limits.max_joints,
+                                                            max_depth=limits.max_depth,
+                                                            max_channels=limits.max_channels))
 
-    @app.get("/api/demos", response_model=list[schemas.DemoClip], tags=["motions"])
+    @api.get("/api/demos", response_model=list[schemas.DemoClip], tags=["motions"])
     def list_demos() -> list[schemas.DemoClip]:
         return [schemas.DemoClip(id=d.id, name=d.name, dataset=d.dataset, labels=d.labels) for d in demos.values()]
 
-    @app.post("/api/demos/open", response_model=schemas.MotionInfo, status_code=201, tags=["motions"],
+    @api.post("/api/demos/open", response_model=schemas.MotionInfo, status_code=201, tags=["motions"],
               responses={404: err, 500: err})
     async def open_demo(body: schemas.OpenDemoRequest) -> schemas.MotionInfo:
         entry = demos.get(body.demo_id)
@@ -343,7 +378,7 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
         return motion_info(store.add(entry.name, "demo", motion))
 
     # ------------------------------------------------------------------ motions
-    @app.post("/api/motions", response_model=schemas.MotionInfo, status_code=201, tags=["motions"],
+    @api.post("/api/motions", response_model=schemas.MotionInfo, status_code=201, tags=["motions"],
               responses={400: err, 413: err, 415: err, 422: err},
               openapi_extra={"requestBody": {"required": True, "content": {"multipart/form-data": {"schema": {
                   "type": "object", "required": ["file"], "properties": {
@@ -381,11 +416,11 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
         motion = replace(motion, labels=labels, source=upload.filename)
         return motion_info(store.add(upload.filename, "upload", motion))
 
-    @app.get("/api/motions", response_model=list[schemas.MotionInfo], tags=["motions"])
+    @api.get("/api/motions", response_model=list[schemas.MotionInfo], tags=["motions"])
     def list_motions() -> list[schemas.MotionInfo]:
         return [motion_info(item) for item in store.list()]
 
-    @app.get("/api/motions/{motion_id}", response_model=schemas.MotionFrames, tags=["motions"],
+    @api.get("/api/motions/{motion_id}", response_model=schemas.MotionFrames, tags=["motions"],
              responses={404: err})
     def motion_frames(motion_id: str) -> Response:
         """A motion's frames: positions (T, J, 3) in metres, Y up, with its skeleton and rate."""
@@ -397,12 +432,12 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
         body = json.dumps(head)[:-1] + ', "positions": ' + _positions_json(item.motion.positions) + "}"
         return Response(body, media_type="application/json")
 
-    @app.delete("/api/motions/{motion_id}", status_code=204, tags=["motions"], responses={404: err})
+    @api.delete("/api/motions/{motion_id}", status_code=204, tags=["motions"], responses={404: err})
     def delete_motion(motion_id: str) -> Response:
         store.remove(motion_id)
         return Response(status_code=204)
 
-    @app.get("/api/motions/{motion_id}/download", tags=["motions"], responses={
+    @api.get("/api/motions/{motion_id}/download", tags=["motions"], responses={
         404: err, 200: {"content": {"application/octet-stream": {}}, "description": "the motion file"}})
     async def download(motion_id: str, format: Literal["bvh", "npz"] = Query("bvh")) -> Response:
         """The motion as BVH (`motionsynth.formats.bvh.write_bvh`) or npz (`motionsynth.formats.save`)."""
@@ -414,7 +449,7 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
                         headers={"Content-Disposition": f'attachment; filename="{filename}"'})
 
     # ------------------------------------------------------------------ masks
-    @app.post("/api/masks", response_model=schemas.MaskResponse, tags=["synthesis"], responses={404: err, 422: err})
+    @api.post("/api/masks", response_model=schemas.MaskResponse, tags=["synthesis"], responses={404: err, 422: err})
     def make_mask(body: schemas.MaskRequest) -> schemas.MaskResponse:
         """Turn a mask text (``predict:25``, ``inbetween:10:30``, ``joints:left_arm@30-90``, ...) into the
         (T, J) mask of a motion, for the page to show and edit."""
@@ -424,7 +459,7 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
                                     mask=mask_to_rows(mask), given_fraction=float(mask.mean()))
 
     # ------------------------------------------------------------------ jobs
-    @app.post("/api/jobs", response_model=schemas.JobStatus, status_code=202, tags=["synthesis"],
+    @api.post("/api/jobs", response_model=schemas.JobStatus, status_code=202, tags=["synthesis"],
               responses={404: err, 422: err, 503: err})
     def create_job(body: schemas.JobRequest) -> schemas.JobStatus:
         """Start synthesising ``samples`` motions: completing ``motion_id`` under ``mask``, or, without a
@@ -464,20 +499,21 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
                       temperature=temperature, model=entry.name, synthesizer=synth)
         return _job_status(jobs.submit(job), store, motion_info)
 
-    @app.get("/api/jobs", response_model=list[schemas.JobStatus], tags=["synthesis"])
+    @api.get("/api/jobs", response_model=list[schemas.JobStatus], tags=["synthesis"])
     def list_jobs() -> list[schemas.JobStatus]:
         return [_job_status(j, store, motion_info, with_mask=False) for j in (jobs.list() if jobs else [])]
 
-    @app.get("/api/jobs/{job_id}", response_model=schemas.JobStatus, tags=["synthesis"], responses={404: err})
+    @api.get("/api/jobs/{job_id}", response_model=schemas.JobStatus, tags=["synthesis"], responses={404: err})
     def job_status(job_id: str) -> schemas.JobStatus:
         return _job_status(_get_job(jobs, job_id), store, motion_info)
 
-    @app.delete("/api/jobs/{job_id}", response_model=schemas.JobStatus, tags=["synthesis"], responses={404: err})
+    @api.delete("/api/jobs/{job_id}", response_model=schemas.JobStatus, tags=["synthesis"], responses={404: err})
     def cancel_job(job_id: str) -> schemas.JobStatus:
         """Ask a job to stop; it does between samples (or between windows, for synthesizers that report them)."""
         _get_job(jobs, job_id)
         return _job_status(jobs.cancel(job_id), store, motion_info)  # type: ignore[union-attr, arg-type]
 
+    app.include_router(api)
     return app
 
 

@@ -32,6 +32,9 @@ class LimitsInfo(BaseModel):
     max_upload_bytes: int
     max_frames: int
     max_samples: int
+    max_joints: int = Field(description="most joints of an uploaded skeleton (a BVH's End Sites count)")
+    max_depth: int = Field(description="deepest nesting of an uploaded skeleton (a lone root is level 1)")
+    max_channels: int = Field(description="most values per frame of an uploaded BVH")
 
 
 class SynthesizerInfo(BaseModel):

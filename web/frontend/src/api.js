@@ -1,5 +1,21 @@
 // Thin wrappers over the editor's JSON API (the same one /openapi.json describes).
 
+// The server's access token: `motionsynth serve` prints the page's address with it (/?token=...). The page keeps
+// it for the tab (a reload, or a visit to /docs and back, still has it) and sends it with every API call.
+const TOKEN_KEY = 'motionsynth-token';
+
+function readToken() {
+  const fromUrl = new URLSearchParams(window.location.search).get('token');
+  try {
+    if (fromUrl) sessionStorage.setItem(TOKEN_KEY, fromUrl);
+    return fromUrl || sessionStorage.getItem(TOKEN_KEY);
+  } catch {
+    return fromUrl; // storage refused (a private window's settings): the address still has it
+  }
+}
+
+const token = readToken();
+
 export class ApiError extends Error {
   constructor(status, detail) {
     super(detail);
@@ -8,7 +24,7 @@ export class ApiError extends Error {
 }
 
 async function call(method, url, body, isForm = false) {
-  const init = { method, headers: {} };
+  const init = { method, headers: token ? { Authorization: `Bearer ${token}` } : {} };
   if (body !== undefined) {
     if (isForm) {
       init.body = body;
@@ -47,7 +63,9 @@ export const api = {
   createJob: (request) => call('POST', '/api/jobs', request),
   job: (id) => call('GET', `/api/jobs/${encodeURIComponent(id)}`),
   cancelJob: (id) => call('DELETE', `/api/jobs/${encodeURIComponent(id)}`),
-  downloadUrl: (id, format) => `/api/motions/${encodeURIComponent(id)}/download?format=${format}`,
+  // A plain link cannot send a header: the token goes in its query.
+  downloadUrl: (id, format) => `/api/motions/${encodeURIComponent(id)}/download?format=${format}` +
+    (token ? `&token=${encodeURIComponent(token)}` : ''),
 };
 
 /** A motion from GET /api/motions/{id}, with positions flattened into a Float32Array (T * J * 3). */
