@@ -211,6 +211,54 @@ def bvh_documents(draw, max_joints: int = 6, max_frames: int = 5) -> dict:
             "names": names}
 
 
+@st.composite
+def big_skeleton_documents(draw, max_size: int = 6000) -> dict:
+    """A valid BVH file whose skeleton is deep (a chain up to ``max_size`` long, with a few short side branches)
+    or wide (a root with up to ``max_size`` children), around the readers' limits, with its sizes as the limits
+    count them: ``{"text", "shape", "entries", "depth", "channels"}`` (entries: ROOT, JOINT and End Site blocks;
+    depth: levels, the ROOT being 1).
+
+    The layout is built from a few drawn numbers and a seeded generator, not drawn joint by joint, so that a
+    skeleton of thousands of joints stays within hypothesis's budget for one example.
+    """
+    shape = draw(st.sampled_from(["deep", "wide"]))
+    size = draw(st.integers(1, 64) | st.integers(64, max_size) | st.sampled_from([255, 256, 257, 1023, 1024, 1025,
+                                                                                   2047, 2048, 2049]))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    if shape == "deep":
+        parents = [-1] + list(range(size - 1))
+        for _ in range(int(rng.integers(0, 4)) if size > 1 else 0):  # short side branches off the chain
+            parents.append(int(rng.integers(0, size)))
+    else:
+        parents = [-1] + [0] * (size - 1)
+    n = len(parents)
+    six = rng.random(n) < 0.2  # a few joints carry position channels too, as the Bandai-Namco files do
+    six[0] = True
+    ends = [j for j in range(n) if j not in set(parents[1:])]  # every leaf ends in an End Site
+    children: list[list[int]] = [[] for _ in range(n)]
+    for j, p in enumerate(parents[1:], start=1):
+        children[p].append(j)
+    out, level, depth, stack = ["HIERARCHY"], [0] * n, 0, [(0, False)]
+    while stack:  # iterative, depth first, as the reader
+        j, closing = stack.pop()
+        if closing:
+            out.append("}")
+            continue
+        level[j] = 1 if parents[j] < 0 else level[parents[j]] + 1
+        chans = ("Xposition Yposition Zposition " if six[j] else "") + "Zrotation Xrotation Yrotation"
+        out += [f"{'ROOT' if j == 0 else 'JOINT'} j{j}", "{", f"OFFSET 0 {0 if j == 0 else 1} 0",
+                f"CHANNELS {6 if six[j] else 3} {chans}"]
+        if j in ends:
+            out += ["End Site", "{", "OFFSET 0 1 0", "}"]
+            depth = max(depth, level[j] + 1)
+        stack.append((j, True))
+        stack.extend((c, False) for c in reversed(children[j]))
+    channels = int(3 * n + 3 * six.sum())
+    out += ["MOTION", "Frames: 2", "Frame Time: 0.0333333"] + [" ".join(["0"] * channels)] * 2
+    return {"text": "\n".join(out) + "\n", "shape": shape, "entries": n + len(ends), "depth": depth,
+            "channels": channels}
+
+
 def write_text(path: Path, text: str) -> Path:
     path.write_bytes(text.encode("utf-8"))
     return path

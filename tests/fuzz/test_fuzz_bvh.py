@@ -8,10 +8,12 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from fuzzlib import bvh_documents, cases, fresh, outcome, write_text
+from fuzzlib import big_skeleton_documents, bvh_documents, cases, fresh, outcome, write_text
 from motionsynth.formats import load
-from motionsynth.formats.bvh import read_bvh
+from motionsynth.errors import SizeLimitError
+from motionsynth.formats.bvh import MAX_CHANNELS, read_bvh
 from motionsynth.motion import MAX_FPS, MIN_FPS
+from motionsynth.skeleton import MAX_DEPTH, MAX_JOINTS
 
 
 @pytest.fixture(scope="module")
@@ -163,6 +165,27 @@ def test_hierarchies_thousands_deep_read(folder, depth, frames):
     path = write_text(fresh(folder, "deep.bvh"), text)
     motion = outcome("bvh", lambda: read_bvh(path), valid=True)
     assert motion.num_joints == depth + 1 and motion.num_frames == frames
+
+
+@cases(20)
+@given(doc=big_skeleton_documents(), data=st.data())
+def test_deep_and_wide_skeletons_read_within_the_limits_and_are_refused_past_them(folder, doc, data):
+    """Skeletons thousands deep or wide, read with the default limits or with limits drawn around their own
+    sizes: within every limit they read; past one they are refused with a SizeLimitError naming the file, the
+    line and a limit the file is past."""
+    limits = {}
+    for key, size in (("max_joints", doc["entries"]), ("max_depth", doc["depth"]), ("max_channels", doc["channels"])):
+        if data.draw(st.booleans()):
+            limits[key] = data.draw(st.sampled_from([max(1, size - 1), size, size + 1]))
+    effective = {"max_joints": MAX_JOINTS, "max_depth": MAX_DEPTH, "max_channels": MAX_CHANNELS} | limits
+    past = [key for key, size in (("max_joints", doc["entries"]), ("max_depth", doc["depth"]),
+                                  ("max_channels", doc["channels"])) if size > effective[key]]
+    path = write_text(fresh(folder, f"{doc['shape']}.bvh"), doc["text"])
+    # Refused only with the limits' own error (it starts with the file), naming a limit the file is past.
+    motion = outcome("bvh", lambda: read_bvh(path, **limits), valid=not past, line=True,
+                     where=[f"the limit is {key}=" for key in past], errors=(SizeLimitError,))
+    if motion is not None:
+        assert motion.num_frames == 2 and np.isfinite(motion.positions).all()
 
 
 @cases(30)

@@ -15,7 +15,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from fuzzlib import bvh_documents, cases, count, json_values, tiny_motion
+from fuzzlib import big_skeleton_documents, bvh_documents, cases, count, json_values, tiny_motion
 from helpers import api_client
 from motionsynth.baselines import linear_interpolation
 from motionsynth.formats.arrays import write_npz
@@ -227,6 +227,27 @@ def test_uploads_of_any_bytes_are_accepted_or_refused(client, data, suffix):
         if job.status_code == 202:
             wait(client, job.json()["id"])
         client.delete(f"/api/motions/{motion_id}")
+
+
+@cases(20)
+@given(doc=big_skeleton_documents(max_size=4000))
+def test_deep_and_wide_skeletons_upload_within_the_limits_and_are_a_413_past_them(client, doc):
+    """Uploads of skeletons thousands deep or wide: within the server's limits (GET /api/info) a 201, past one a
+    413 naming it; never a 5xx."""
+    limits = client.get("/api/info").json()["limits"]
+    past = [key for key, size in (("max_joints", doc["entries"]), ("max_depth", doc["depth"]),
+                                  ("max_channels", doc["channels"])) if size > limits[key]]
+    raw = doc["text"].encode()
+    r = client.post("/api/motions", files={"file": (f"{doc['shape']}.bvh", raw, "application/octet-stream")})
+    judged("web", r, ["file"])
+    if len(raw) > limits["max_upload_bytes"]:
+        assert r.status_code == 413 and "larger than the limit" in r.json()["detail"], r.text
+    elif past:
+        assert r.status_code == 413 and any(f"limits.{key} in GET /api/info" in r.json()["detail"]
+                                            for key in past), r.text
+    else:
+        assert r.status_code == 201, r.text
+        client.delete(f"/api/motions/{r.json()['id']}")
 
 
 def test_a_motion_written_by_the_server_uploads_again(client, tmp_path):
