@@ -34,6 +34,8 @@ SCREENSHOTS = os.environ.get("MOTIONSYNTH_SCREENSHOTS") == "1"
 # Timeline geometry (web/frontend/src/timeline.js): labels 112 px wide, ruler 24 px, rows of 17 px with 3 px gaps.
 LABEL_W = 112
 ROW0_Y = 24 + 3 + 17 / 2
+# A fetch from the page's console needs the access token, as the page's own calls: it is in the page's address.
+AUTH_JS = "{Authorization: 'Bearer ' + new URLSearchParams(location.search).get('token')}"
 
 
 @pytest.fixture(scope="module")
@@ -185,8 +187,8 @@ def test_a_bandai_clip_is_synthesised_on_a_default_server_by_the_model_for_its_s
     assert all((s["frames"], s["fps"]) == (224, 30.0) for s in summary["sampleInfo"])
     job = app.state.jobs.list()[-1]
     assert (job.model, job.action, job.style) == ("bandai", "walk", "normal")
-    assert {m["name"]: m["loaded"] for m in page.evaluate("fetch('/api/info').then(r => r.json())")["models"]} == \
-        {"cmu": False, "bandai": True}
+    info = page.evaluate(f"fetch('/api/info', {{headers: {AUTH_JS}}}).then(r => r.json())")
+    assert {m["name"]: m["loaded"] for m in info["models"]} == {"cmu": False, "bandai": True}
     if SCREENSHOTS:
         ed.pause()
         ed.seek(112)  # inside the gap, where the samples differ
@@ -372,7 +374,8 @@ def test_timeline_zoom_range_markers_and_presets_at_the_playhead_on_a_2754_frame
     assert page.locator(".toast.error").count() == 0  # refused in the page, never sent
     refused = page.evaluate(f"""async () => {{
         const id = window.motionsynthEditor.summary().source.id;
-        const ask = (spec) => fetch('/api/masks', {{method: 'POST', headers: {{'Content-Type': 'application/json'}},
+        const ask = (spec) => fetch('/api/masks', {{method: 'POST',
+                                   headers: {{...{AUTH_JS}, 'Content-Type': 'application/json'}},
                                    body: JSON.stringify({{motion_id: id, spec}})}}).then(r => r.status);
         return [await ask('inbetween:{start}:{limit}'), await ask('inbetween:{start}:{limit + 1}')];
     }}""")
