@@ -14,7 +14,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "serve", help="start the local web editor",
         description="Serve the motion editor at http://HOST:PORT/ (page and JSON API; schema at /openapi.json). "
                     "Every shipped model is offered (each loaded on first use), the page picking the one whose "
-                    "skeleton fits the clip. Demo clips come from the test splits under the data root.")
+                    "skeleton fits the clip. Demo clips come from the test splits under the data root. Only the "
+                    "editor's own page gets in: open the printed address, which holds a fresh access token (the "
+                    "API answers 401 without it); requests naming another host, and changes from other sites' "
+                    "pages, are refused.")
     p.add_argument("--host", default="127.0.0.1",
                    help="address to listen on (default 127.0.0.1: this machine only; 0.0.0.0: every interface)")
     p.add_argument("--port", type=int, default=8000, help="TCP port (default 8000)")
