@@ -3,6 +3,7 @@
 import pytest
 
 from motionsynth.config import Config, as_option, preset, set_option
+from motionsynth.errors import ConfigError, MotionsynthError
 
 
 def test_set_option_parses_each_type():
@@ -30,8 +31,10 @@ def test_set_option_parses_each_type():
 ])
 def test_set_option_errors_name_the_problem(assignment, words):
     cfg = preset("paper") if "w_speed" in assignment else preset("cpu")  # the paper preset: L1 on features
-    with pytest.raises(ValueError, match=words.replace("(", r"\(")):
+    with pytest.raises(ConfigError, match=words.replace("(", r"\(")) as caught:
         set_option(cfg, assignment)
+    # The library's own error (the CLI prints it in one line), still a ValueError for callers that catch that.
+    assert isinstance(caught.value, MotionsynthError) and isinstance(caught.value, ValueError)
 
 
 def test_an_optional_switch_takes_auto_and_round_trips():
@@ -45,6 +48,6 @@ def test_an_optional_switch_takes_auto_and_round_trips():
     assert cfg.train.bf16 is True
     set_option(cfg, f"train.bf16={as_option(None)}")
     assert cfg.train.bf16 is None
-    with pytest.raises(ValueError, match="train.bf16"):
+    with pytest.raises(ConfigError, match="train.bf16"):
         set_option(cfg, "train.bf16=maybe")
     assert Config.from_dict(cfg.to_dict()).train.bf16 is None
