@@ -93,6 +93,9 @@ def register(subparsers) -> None:
     p.add_argument("--action", default=None, metavar="A",
                    help="action label (default: the input's own label, when the checkpoint knows it)")
     p.add_argument("--format", default=None, metavar="FMT", help="input format (default: detected)")
+    p.add_argument("--up", default=None, choices=("y", "z"),
+                   help="up axis of a BVH input (z: Blender's own axes, as its exporter writes them); the BVH "
+                        "samples keep it (default: y)")
     p.add_argument("--joint-map", default=None, metavar="auto|FILE",
                    help="for a motion on another humanoid rig than the model's skeleton: 'auto' maps its joints "
                         "onto the model's by name, FILE is a JSON map {\"your joint\": \"model joint\" | null} "
@@ -287,6 +290,18 @@ def _parse_range(text: str, num_frames: int, fps: float) -> slice:
 
 
 # ---------------------------------------------------------------------------------------------- complete
+def _bvh_options(args: argparse.Namespace) -> dict:
+    """Reader options of ``--up``: only a BVH file has an up axis to choose."""
+    if args.up is None:
+        return {}
+    from motionsynth.formats import detect_format
+
+    fmt = args.format or detect_format(args.input)
+    if fmt != "bvh":
+        raise CLIError(f"--up {args.up}: applies to BVH input; {args.input} reads as {fmt}")
+    return {"up": args.up}
+
+
 def run_complete(args: argparse.Namespace) -> int:
     _require_drawing(args)
     if args.mask:  # a malformed spec or a missing file is refused before the model (and torch) loads
@@ -308,7 +323,7 @@ def run_complete(args: argparse.Namespace) -> int:
     from motionsynth.formats import load
     from motionsynth.masks import MaskSpec, describe_mask
 
-    motion = load(args.input, format=args.format)
+    motion = load(args.input, format=args.format, **_bvh_options(args))
     stored_mask = motion.extras.get("mask")
     # a motion on another skeleton is refused before anything else (unless --joint-map maps it)
     joint_map = synth.check_motion(motion, joint_map=args.joint_map)
