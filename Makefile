@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 # The shared data folder sits beside the checkout in development and CI; users set MOTIONSYNTH_DATA themselves.
 export MOTIONSYNTH_DATA ?= $(if $(wildcard ../shared/data),$(abspath ../shared/data),)
 
-.PHONY: setup test test-fast fuzz demo bench web clean
+.PHONY: setup test test-fast fuzz demo bench web clean blender-addon
 
 setup: $(VENV)/.installed
 
@@ -29,6 +29,10 @@ demo: setup
 
 bench: setup
 	$(PY) benchmarks/run_all.py
+
+# The Blender add-on as a zip for Blender's Install add-on (docs/blender.md).
+blender-addon:
+	python3 scripts/build_blender_addon.py --out dist
 
 clean:
 	rm -rf $(VENV) demo .pytest_cache
