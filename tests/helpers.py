@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import shutil
 import time
+
+import pytest
 
 
 def wait_for_job(client, job_id: str, timeout: float = 20.0) -> dict:
@@ -15,3 +18,12 @@ def wait_for_job(client, job_id: str, timeout: float = 20.0) -> dict:
             return status
         time.sleep(0.02)
     raise AssertionError(f"job {job_id} did not finish within {timeout} s: {status}")
+
+
+def blender_or_skip(what: str) -> str:
+    """The ``blender`` executable, else skip the test, naming ``what`` did not run and how CI installs Blender."""
+    exe = shutil.which("blender")
+    if exe is None:
+        pytest.skip(f"BLENDER IS NOT INSTALLED: {what} did not run "
+                    "(`apt-get install -y --no-install-recommends blender`, as .ci/run does)")
+    return exe

@@ -245,12 +245,12 @@ class MotionsynthPanelMixin:
 
 
 def _hint(task: str) -> str:
-    return {"inbetween": "Select two keys: the gap between them",
+    return {"inbetween": "Fills between 2 selected keys",
             "extend_forward": "Adds frames after the last",
             "extend_backward": "Adds frames before the first",
-            "limb_repair": "Select bones, and keys for the frames",
-            "keyframes": "Select the keys to keep",
-            "generate": "From the action label alone"}[task]
+            "limb_repair": "Selected bones, keys' span",
+            "keyframes": "Keeps the selected keys only",
+            "generate": "From the labels alone"}[task]
 
 
 class MOTIONSYNTH_PT_dopesheet(MotionsynthPanelMixin, bpy.types.Panel):

@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from helpers import blender_or_skip
 
 from motionsynth.cli import main
 from motionsynth.formats import load
@@ -46,14 +46,6 @@ pytestmark = [pytest.mark.slow,
                                  reason=f"the shipped Bandai-Namco checkpoint is missing from {SHIPPED['bandai']}")]
 
 
-def blender() -> str:
-    exe = shutil.which("blender")
-    if exe is None:
-        pytest.skip("BLENDER IS NOT INSTALLED: the Blender add-on's end-to-end test did not run "
-                    "(`apt-get install -y --no-install-recommends blender`, as .ci/run does)")
-    return exe
-
-
 def cut_clip(source: Path, out: Path, frames: int, pad_front: int = 0) -> Path:
     """The first ``frames`` frames of a BVH file, the first one repeated ``pad_front`` times in front (what
     Blender's exporter writes for frames before an action: its first pose)."""
@@ -68,7 +60,7 @@ def cut_clip(source: Path, out: Path, frames: int, pad_front: int = 0) -> Path:
 @pytest.fixture(scope="module")
 def record(tmp_path_factory, data_root) -> dict:
     """Run the add-on in Blender once for every task (and the failures); its record and the clip it used."""
-    exe = blender()
+    exe = blender_or_skip("the Blender add-on's end-to-end test")
     tmp = tmp_path_factory.mktemp("addon")
     zipped = subprocess.run([sys.executable, str(REPO / "scripts" / "build_blender_addon.py"), "--out", str(tmp)],
                             capture_output=True, text=True, check=True).stdout.strip()

@@ -11,13 +11,13 @@ was written from: within 1 mm. `.ci/run` installs Debian's
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
 import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
+from helpers import blender_or_skip
 
 from motionsynth.formats import read_cmu_expmap
 from motionsynth.formats.bvh import BVHFitWarning, read_bvh, write_bvh_report
@@ -32,11 +32,7 @@ pytestmark = pytest.mark.slow
 
 
 def blender() -> str:
-    exe = shutil.which("blender")
-    if exe is None:
-        pytest.skip("BLENDER IS NOT INSTALLED: the test that imports motionsynth's BVH files with Blender's own "
-                    "importer did not run (`apt-get install -y --no-install-recommends blender`, as .ci/run does)")
-    return exe
+    return blender_or_skip("the test that imports motionsynth's BVH files with Blender's own importer")
 
 
 def blender_heads(files: list[Path], out: Path) -> dict:
