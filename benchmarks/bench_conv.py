@@ -17,9 +17,10 @@ import sys
 import time
 from pathlib import Path
 
-from motionsynth import hardware
 import torch
 import torch.nn.functional as F
+
+from motionsynth import hardware
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 

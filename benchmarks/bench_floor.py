@@ -25,7 +25,6 @@ import json
 import sys
 from pathlib import Path
 
-from motionsynth import hardware
 import torch
 from torch.utils._python_dispatch import TorchDispatchMode
 
@@ -33,6 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import bench_train  # noqa: E402
 from bench_speed import _timings  # noqa: E402
+from motionsynth import hardware  # noqa: E402
 from motionsynth.evaluation import clips  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "floor.json"

@@ -33,7 +33,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "src"))
 
-from motionsynth import hardware
+from motionsynth import hardware  # noqa: E402
 from motionsynth.formats.expmap import read_cmu_expmap  # noqa: E402
 from motionsynth.paths import dataset_dir  # noqa: E402
 from motionsynth.synthesize import load  # noqa: E402

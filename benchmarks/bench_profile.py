@@ -19,13 +19,13 @@ import time
 from pathlib import Path
 
 import numpy as np
-from motionsynth import hardware
 import torch
 from torch.profiler import ProfilerActivity, profile, record_function
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import bench_train  # noqa: E402
+from motionsynth import hardware  # noqa: E402
 from motionsynth.config import preset  # noqa: E402
 from motionsynth.train import Trainer  # noqa: E402
 

@@ -29,9 +29,9 @@ import os
 from pathlib import Path
 
 import numpy as np
-from motionsynth import hardware
 import torch
 
+from motionsynth import hardware
 from motionsynth.evaluation.validation import test_split
 from motionsynth.masks import parse_mask
 from motionsynth.model import CVAE

@@ -27,8 +27,8 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 
+from motionsynth import hardware  # noqa: E402
 import motionsynth  # noqa: E402
-from motionsynth import hardware
 from motionsynth import formats  # noqa: E402
 from motionsynth.formats.bvh import write_bvh_report  # noqa: E402
 from motionsynth.masks import parse_mask  # noqa: E402

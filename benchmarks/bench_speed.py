@@ -20,11 +20,11 @@ from pathlib import Path
 from typing import Any, Callable, Sequence
 
 import numpy as np
-from motionsynth import hardware
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # bench_train.py beside this file
 
+from motionsynth import hardware  # noqa: E402
 from motionsynth.evaluation import (CMU_PROTOCOL_FPS, EvalResult, Table, clips, load_synthesizer,  # noqa: E402
                                     progress_bar)
 from motionsynth.evaluation.common import checkpoint_name  # noqa: E402

@@ -30,9 +30,9 @@ import time
 from pathlib import Path
 
 import numpy as np
-from motionsynth import hardware
 import torch
 
+from motionsynth import hardware
 from motionsynth.config import Config, preset, set_option
 from motionsynth.datasets import WindowDataset
 from motionsynth.representation import Representation

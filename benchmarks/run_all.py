@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from motionsynth import hardware
+from motionsynth import hardware  # noqa: E402
 from motionsynth import evaluation as ev  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results"

@@ -10,8 +10,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 PACKAGE = REPO / "src" / "motionsynth"
 #: The data's path, first to last; a module may import from its own entry and the entries before it.
-PATH = ("errors", "paths", "skeleton", "motion", "formats", "rig", "representation", "baselines", "datasets", "masks",
-        "config", "model", "losses", "checkpoint", "train", "synthesize", "metrics", "evaluation", "render",
+PATH = ("errors", "paths", "hardware", "skeleton", "motion", "formats", "rig", "representation", "baselines",
+        "datasets", "masks", "config", "layers", "transformer", "model", "losses", "checkpoint", "train", "synthesize", "metrics", "evaluation", "render",
         "demo", "web", "cli", "__init__", "__main__")
 
 
@@ -51,9 +51,6 @@ def test_nothing_imports_from_further_down_the_path():
     assert not upward, "imports that call back up the path:\n" + "\n".join(upward)
 
 
-#: Documents the README links to that other branches are writing (the Blender add-on, #28; the server's security,
-#: #27). Remove each name once its file is in the tree.
-ARRIVING = {"docs/blender.md", "docs/security.md"}
 DOCUMENTS = ("README.md", "CHANGELOG.md", "docs/*.md")
 
 
@@ -86,10 +83,8 @@ def test_every_document_link_resolves():
                 continue
             file, _, anchor = target.partition("#")
             path = (doc.parent / file).resolve() if file else doc
-            name = path.relative_to(REPO).as_posix() if path.is_relative_to(REPO) else str(path)
             if not path.exists():
-                if name not in ARRIVING:
-                    broken.append(f"{doc.relative_to(REPO)}: {target} (no such file)")
+                broken.append(f"{doc.relative_to(REPO)}: {target} (no such file)")
             elif anchor and path.suffix == ".md" and anchor not in _anchors(path):
                 broken.append(f"{doc.relative_to(REPO)}: {target} (no such heading)")
     assert not broken, "links that lead nowhere:\n" + "\n".join(broken)

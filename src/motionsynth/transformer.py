@@ -11,7 +11,7 @@ interfaces as the convolutional networks of `motionsynth.model`, one token per f
   the coarse ones pooled from the full-rate output.
 
 The work is a few large matrix products per layer, which every CPU runs near its peak rate (docs/design.md,
-"Beyond the paper").
+"Beyond the paper, as built").
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 from motionsynth.config import ModelConfig
-from motionsynth.model import (Condition, Encoder, group_rows, one_hot, pool_time, residual_gate,
-                              residual_gate_network, time_encoding)
+from motionsynth.layers import (Condition, gaussian, group_rows, one_hot, pool_time, residual_gate,
+                                residual_gate_network, time_encoding)
 
 
 def _linear(cin: int, cout: int, zero: bool = False) -> nn.Linear:
@@ -44,7 +44,7 @@ def scales(series: torch.Tensor) -> list[torch.Tensor]:
 class TransformerEncoder(nn.Module):
     """(masked series, mask) -> token features at T, T/2, T/4, T/8, and the prior / posterior heads over z."""
 
-    gaussian = staticmethod(Encoder.gaussian)
+    gaussian = staticmethod(gaussian)
 
     def __init__(self, cfg: ModelConfig):
         super().__init__()
