@@ -45,6 +45,9 @@ HEADERS = ("task", "base", "prior", "posterior", "residual size", "aligned", "sa
 def probe(checkpoint: str, data_root: Path | None, count: int) -> dict:
     synth = load(checkpoint)
     model: CVAE = synth.model.eval()
+    if model.cfg.backbone != "conv":  # the probes hook the conv decoder's own layers
+        raise SystemExit(f"{checkpoint}: bench_residual probes the conv decoder; this checkpoint's backbone is "
+                         f"{model.cfg.backbone!r}")
     rep = synth.representation
     W = model.cfg.window
     test = test_split(synth, data_root)

@@ -154,7 +154,7 @@ def _write_keys(action: bpy.types.Action, pose_bone: bpy.types.PoseBone, frames:
             channels.append(("rotation_axis_angle", [(q.angle, *q.axis) for q in quats]))
         else:
             channels.append(("rotation_quaternion", quats))
-    path = f'pose.bones["{pose_bone.name}"]'
+    path = f'pose.bones["{bpy.utils.escape_identifier(pose_bone.name)}"]'  # a bone name may hold a quote or a backslash
     for prop, values in channels:
         for i in range(len(values[0])):
             fc = action.fcurves.new(f"{path}.{prop}", index=i, action_group=pose_bone.name)

@@ -9,12 +9,16 @@ from __future__ import annotations
 import os
 import re
 import shutil
+import signal
 import subprocess
 import time
 from pathlib import Path
 
 COMMAND = "motionsynth"
 # tqdm's bar over windows (only long requests print one): "synthesising:  50%|#####     | 2/4 [...]".
+#: Popen arguments that start the command in a process group of its own.
+_NEW_GROUP = ({"start_new_session": True} if os.name == "posix"
+              else {"creationflags": getattr(subprocess, "CREATE_NEW_PROCESS_GROUP", 0)})
 _BAR = re.compile(r"(\d+)/(\d+) \[")
 
 
@@ -52,7 +56,9 @@ class Job:
         self._out = open(self.log_dir / "stdout.txt", "wb")
         self._err = open(self.log_dir / "stderr.txt", "wb")
         try:
-            self.process = subprocess.Popen(self.argv, stdout=self._out, stderr=self._err, stdin=subprocess.DEVNULL)
+            # Its own process group: a wrapper script's children are stopped with it (`cancel`)
+            self.process = subprocess.Popen(self.argv, stdout=self._out, stderr=self._err, stdin=subprocess.DEVNULL,
+                                            **_NEW_GROUP)
         except OSError as e:
             self._close()
             raise CommandError(f"could not start {self.argv[0]}: {e.strerror or e}") from None
@@ -78,13 +84,25 @@ class Job:
         """Stop the command (Esc): terminate, and kill it if it has not gone within 5 s."""
         self.cancelled = True
         if self.process.poll() is None:
-            self.process.terminate()
+            self._signal(signal.SIGTERM)
             try:
-                self.process.wait(5)
+                self.process.wait(2)
             except subprocess.TimeoutExpired:
-                self.process.kill()
+                self._signal(signal.SIGKILL if hasattr(signal, "SIGKILL") else signal.SIGTERM)
                 self.process.wait()
         self._close()
+
+    def _signal(self, sig: int) -> None:
+        """Send ``sig`` to the command's process group (POSIX), or to the command alone (Windows)."""
+        if os.name == "posix":
+            try:
+                os.killpg(self.process.pid, sig)
+            except ProcessLookupError:  # already gone
+                pass
+        elif sig == signal.SIGTERM:
+            self.process.terminate()
+        else:
+            self.process.kill()
 
     @property
     def seconds(self) -> float:

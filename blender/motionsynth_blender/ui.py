@@ -115,6 +115,18 @@ class MOTIONSYNTH_OT_synthesize(bpy.types.Operator):
         self.settings = {"seed": settings.seed, "samples": settings.samples, "output": settings.output}
         self.job = Job(argv, self.folder)
 
+    def _try_start(self, context) -> bool:
+        """`_start`, reporting why it failed (and removing what it made) instead of raising."""
+        self.folder = None
+        try:
+            self._start(context)
+        except (tasks.RequestError, CommandError, ValueError, RuntimeError) as e:
+            if self.folder is not None:
+                shutil.rmtree(self.folder, ignore_errors=True)
+            self.report({"ERROR"}, str(e))
+            return False
+        return True
+
     def _finish(self, context, code: int) -> set[str]:
         """Import the samples as new actions (or report why there are none), then remove the temporary files."""
         try:
@@ -155,18 +167,18 @@ class MOTIONSYNTH_OT_synthesize(bpy.types.Operator):
 
     def execute(self, context):
         """Blocking run (scripts, ``blender -b``): no timer runs there, so wait for the command."""
+        if not self._try_start(context):
+            return {"CANCELLED"}
         try:
-            self._start(context)
-        except (tasks.RequestError, CommandError, ValueError, RuntimeError) as e:
+            code = self.job.wait(TIMEOUT_S)
+        except CommandError as e:  # it ran past the time limit and was stopped
+            shutil.rmtree(self.folder, ignore_errors=True)
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
-        return self._finish(context, self.job.wait(TIMEOUT_S))
+        return self._finish(context, code)
 
     def invoke(self, context, event):
-        try:
-            self._start(context)
-        except (tasks.RequestError, CommandError, ValueError, RuntimeError) as e:
-            self.report({"ERROR"}, str(e))
+        if not self._try_start(context):
             return {"CANCELLED"}
         wm = context.window_manager
         self._timer = wm.event_timer_add(0.25, window=context.window)
@@ -190,6 +202,12 @@ class MOTIONSYNTH_OT_synthesize(bpy.types.Operator):
             return {"RUNNING_MODAL"}
         self._stop(context)
         return self._finish(context, code)
+
+    def cancel(self, context) -> None:
+        """Blender ends the operator itself (a file loaded, the window closed): stop the command too."""
+        self.job.cancel()
+        self._stop(context)
+        shutil.rmtree(self.folder, ignore_errors=True)
 
     def _status(self, context) -> None:
         """The status bar line (and the cursor's progress): elapsed time, windows done when the command says."""

@@ -40,7 +40,7 @@ class ModelConfig:
     layers: int = 4  # transformer layers in the encoder and in the decoder
     # Not in the paper: the residual decoder's output scaled per entry by a learnt function of how far the nearest
     # given entry of its joint lies and whether the joint is given at all, 0 on given entries
-    # (model.where_it_stands); the transformer also reads those features.
+    # (layers.where_it_stands); the transformer also reads those features. Without `residual` only the latter.
     residual_gate: bool = False
 
     def __post_init__(self) -> None:
@@ -49,8 +49,6 @@ class ModelConfig:
             raise ValueError(f"window must be divisible by 8 (three halvings), got {self.window}")
         if self.backbone not in BACKBONES:
             raise ValueError(f"backbone must be one of {', '.join(BACKBONES)}, got {self.backbone!r}")
-        if self.residual_gate and not self.residual:
-            raise ValueError("residual_gate scales the residual decoder's output: it needs residual=true")
 
 
 @dataclass

@@ -286,7 +286,7 @@ class CVAE(nn.Module):
 
     def stands(self, mask: torch.Tensor) -> torch.Tensor | None:
         """`where_it_stands` of a (B, T, J) mask where the decoder reads it (``cfg.residual_gate``), else None."""
-        return where_it_stands(mask) if self.cfg.residual and self.cfg.residual_gate else None
+        return where_it_stands(mask) if self.cfg.residual_gate else None
 
     @staticmethod
     def channel_mask(mask: torch.Tensor) -> torch.Tensor:

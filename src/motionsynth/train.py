@@ -307,8 +307,9 @@ def resolve_bf16(requested: bool | None, device: torch.device | str) -> tuple[bo
     if requested is not None:
         return bool(requested), f"train.bf16={str(bool(requested)).lower()} as set"
     if device.type == "cuda":
-        native = torch.cuda.is_bf16_supported()
-        return native, f"auto: {torch.cuda.get_device_name(device)} {'supports' if native else 'lacks'} bf16"
+        # Natively from compute capability 8 (Ampere) on; is_bf16_supported() also says yes where it is emulated
+        native = bool(torch.version.hip) or torch.cuda.get_device_capability(device)[0] >= 8
+        return native, f"auto: {torch.cuda.get_device_name(device)} {'has' if native else 'has no'} bf16 units"
     if device.type == "cpu":
         native = cpu_has_bf16_units()
         return native, (f"auto: {cpu_name()} {'has' if native else 'has no'} bf16 units (AVX-512 BF16 / AMX)")

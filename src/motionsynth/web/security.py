@@ -117,7 +117,8 @@ def refusal(scope: Scope, access: Access) -> tuple[int, str] | None:
         return 403, (f"host: this server does not go by the name {name!r} (it answers to "
                      f"{', '.join(sorted(access.hosts))}), so the request may come from another site's page; if you "
                      f"opened it by that name yourself, start it with `motionsynth serve --allow-host {name}`")
-    if scope.get("method", "GET") in SAFE_METHODS:
+    # A websocket handshake is a GET that browsers send across sites without enforcing its Origin: checked too
+    if scope.get("type") != "websocket" and scope.get("method", "GET") in SAFE_METHODS:
         return None
     source = headers.get("origin") or headers.get("referer")
     if source is not None and not _same_origin(source, host):
