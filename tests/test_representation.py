@@ -326,7 +326,7 @@ def _rigid_poses(skeleton, frames: int, seed: int) -> np.ndarray:
 def _sibling_misfit(x: np.ndarray, skeleton, lengths: np.ndarray) -> np.ndarray:
     """(..., T) for each frame, the largest distance of a joint's children (those with a bone, two or more) from
     their rest arrangement turned as one about the joint (the least-squares turn)."""
-    from motionsynth.formats.bvh import _kabsch
+    from motionsynth.geometry import kabsch
 
     worst = np.zeros(x.shape[:-2])
     for p in range(skeleton.num_joints):
@@ -336,7 +336,7 @@ def _sibling_misfit(x: np.ndarray, skeleton, lengths: np.ndarray) -> np.ndarray:
         rest = skeleton.offsets[kids] / np.linalg.norm(skeleton.offsets[kids], axis=1, keepdims=True)
         rest = rest * lengths[kids, None]
         seen = (x[..., kids, :] - x[..., p : p + 1, :]).reshape(-1, len(kids), 3).astype(np.float64)
-        R = _kabsch(rest, seen)
+        R = kabsch(rest, seen)
         misfit = np.linalg.norm(np.einsum("tij,kj->tki", R, rest) - seen, axis=-1).max(axis=-1)
         worst = np.maximum(worst, misfit.reshape(x.shape[:-2]))
     return worst

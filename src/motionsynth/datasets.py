@@ -16,7 +16,7 @@ from motionsynth.errors import DatasetError
 from motionsynth.formats import bandai
 from motionsynth.motion import Motion
 from motionsynth.paths import DataRootError, dataset_dir
-from motionsynth.representation import rotate_about_y
+from motionsynth.geometry import rotate_about_y
 from motionsynth.skeleton import Skeleton, side_swapped
 
 

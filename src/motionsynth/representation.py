@@ -17,6 +17,8 @@ from typing import Sequence
 
 import numpy as np
 
+from motionsynth.geometry import (across_vectors, heading_angles, kabsch, rotate_about_y, rotate_windows,
+                                  rotvec_matrices)
 from motionsynth.skeleton import Skeleton, ancestors, topological_order
 
 
@@ -94,18 +96,8 @@ class Normalizer:
     def from_dict(cls, d: dict) -> "Normalizer":
         return cls(np.asarray(d["mean"], np.float32), np.asarray(d["scale"], np.float32))
 
-# --------------------------------------------------------------------------------------------- heading geometry
-def rotate_about_y(positions: np.ndarray, angle: float, root: int) -> np.ndarray:
-    """Rotate (T, J, 3) positions about the vertical axis through the first frame's root. (`rotate_windows` is
-    the batched form; this one's matrix product is kept because training draws its windows with it, and Adam's
-    first steps turn even float rounding into different weights.)"""
-    c, s = np.cos(angle), np.sin(angle)
-    rot = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]], np.float32)
-    pivot = positions[0, root].copy()
-    pivot[1] = 0.0
-    return ((positions - pivot) @ rot.T + pivot).astype(np.float32)
 
-
+# ------------------------------------------------------------------- heading (its geometry: `geometry`)
 def facing_pairs(skeleton: Skeleton, root: int) -> list[tuple[int, int]]:
     """(left, right) joints across the body (the hips, then the shoulders) whose horizontal difference gives the
     heading: in each leg and arm the joint nearest the root in the hierarchy that sits at least 2 cm to the side
@@ -119,44 +111,6 @@ def facing_pairs(skeleton: Skeleton, root: int) -> list[tuple[int, int]]:
 
     pairs = [(top(f"left_{limb}"), top(f"right_{limb}")) for limb in ("leg", "arm")]
     return [(a, b) for a, b in pairs if a is not None and b is not None]
-
-
-
-def across_vectors(positions: np.ndarray, mask: np.ndarray, pairs: Sequence[tuple[int, int]]
-                   ) -> tuple[np.ndarray, np.ndarray]:
-    """(B, T, 3) sum over ``pairs`` given at each frame of left minus right, and the (B, T) frames where its
-    horizontal part is long enough to give a heading. Missing entries are never read (they may be NaN)."""
-    across = np.zeros(positions.shape[:2] + (3,), np.float32)
-    for left, right in pairs:
-        both = (mask[..., left] & mask[..., right])[..., None]
-        across += np.where(both, positions[..., left, :] - positions[..., right, :], 0.0)
-    return across, np.hypot(across[..., 0], across[..., 2]) > 1e-6
-
-
-
-def heading_angles(positions: np.ndarray, mask: np.ndarray, root: int, pairs: Sequence[tuple[int, int]]) -> np.ndarray:
-    """(B,) yaw of each window: the angle of the horizontal left-minus-right vector of ``pairs`` at the first
-    frame where the root and at least one pair are given (0 where there is none). Rotating by it with
-    :func:`rotate_about_y` turns that vector to +x."""
-    across, known = across_vectors(positions, mask, pairs)
-    usable = known & mask[..., root]
-    first = across[np.arange(len(across)), usable.argmax(axis=1)]
-    return np.where(usable.any(axis=1), np.arctan2(first[:, 2], first[:, 0]), 0.0).astype(np.float32)
-
-
-
-def rotate_windows(positions: np.ndarray, angles: np.ndarray, pivots: np.ndarray) -> np.ndarray:
-    """Rotate (B, T, J, 3) positions about the vertical axes through (B, 3) ground pivots by (B,) angles (the
-    convention of :func:`rotate_about_y`)."""
-    c = np.cos(angles).astype(np.float32)[:, None, None]
-    s = np.sin(angles).astype(np.float32)[:, None, None]
-    p = pivots[:, None, None, :].astype(np.float32)
-    d = positions - p
-    x, z = d[..., 0], d[..., 2]
-    out = np.empty(d.shape, d.dtype)  # filled in place: no stacked copy
-    out[..., 0], out[..., 1], out[..., 2] = c * x + s * z, d[..., 1], -s * x + c * z
-    out += p
-    return out.astype(np.float32, copy=False)
 
 
 # --------------------------------------------------------------------------------------------- base fill
@@ -472,7 +426,7 @@ def hold_bone_lengths(positions: np.ndarray, mask: np.ndarray, parents: Sequence
     root reproduces it (`formats.bvh.write_bvh_report`, issue #15):
 
     - a joint's children with a bone (two or more: Bandai-Namco's hips with the spine and both legs) keep their
-      rest arrangement, the rest offsets' directions at their lengths turned as one (`_weighted_kabsch`), since a
+      rest arrangement, the rest offsets' directions at their lengths turned as one (`geometry.kabsch`), since a
       BVH joint has one rotation for all of them;
     - ``polish`` rounds on the frames where a given joint hangs from a synthesised one then solve each synthesised
       joint against its neighbours in the tree (`_polish`; the joints a zero-length bone joins, CMU's ``*_dup``,
@@ -651,7 +605,7 @@ def _polish(x: np.ndarray, free: np.ndarray, lengths: np.ndarray, plan: _RigidPl
         w = np.where(given[ids], _GIVEN_WEIGHT, 1.0)  # (m, N)
         mean_x = (w[:, None] * X[ids]).sum(0) / w.sum(0)
         mean_q = (w[:, None] * rest).sum(0) / w.sum(0)
-        R = _weighted_kabsch(rest - mean_q, X[ids] - mean_x, w)
+        R = kabsch((rest - mean_q).transpose(2, 0, 1), (X[ids] - mean_x).transpose(2, 0, 1), w.T)
         blocks.append([ids, w, np.einsum("nij,mjn->min", R, rest - mean_q) + mean_x, bones])
     # Rounds in chunks, on the frames still above the tolerance and still improving (most frames need none:
     # the bone-by-bone projection has left them there; a nearly straight chain between two given joints far
@@ -728,7 +682,7 @@ def _move_block(P: np.ndarray, X: np.ndarray, ids: np.ndarray, given: np.ndarray
     A = Jt.transpose(0, 2, 1) @ Jt + _DAMPING * max(len(leaves), 1) * np.eye(6)  # what nothing holds stays put
     step = -np.linalg.solve(A, Jt.transpose(0, 2, 1) @ r)[..., 0]  # (N, 6)
     step *= np.minimum(1.0, _MAX_STEP / np.maximum(np.abs(step).max(axis=1), 1e-12))[:, None]
-    turn = _rotvec_matrices(step[:, 3:])  # (N, 3, 3)
+    turn = rotvec_matrices(step[:, 3:])  # (N, 3, 3)
     trial = np.einsum("nij,mjn->min", turn, arm) + c + step[:, :3].T
 
     def cost(Q: np.ndarray) -> np.ndarray:  # (N,) what the step minimises
@@ -806,27 +760,6 @@ def _solve3(A: np.ndarray, b: np.ndarray) -> np.ndarray:
                      (c02 * b[0] + c12 * b[1] + c22 * b[2]) * inv])
 
 
-def _rotvec_matrices(v: np.ndarray) -> np.ndarray:
-    """(N, 3, 3) rotation matrices of (N, 3) rotation vectors (Rodrigues)."""
-    angle = np.linalg.norm(v, axis=1)
-    k = v / np.maximum(angle, 1e-12)[:, None]
-    K = np.zeros(v.shape[:1] + (3, 3))
-    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
-    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = k[:, 2], -k[:, 1], k[:, 0]
-    s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
-    return np.eye(3) + s * K + (1 - c) * (K @ K)
-
-
-def _weighted_kabsch(rest: np.ndarray, seen: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """(N, 3, 3) rotations R minimising sum_m w_m |R rest_m - seen_m|^2 for (m, 3, N) vectors, (m, N) weights."""
-    H = (rest * w[:, None]).transpose(2, 1, 0) @ seen.transpose(2, 0, 1)  # (N, 3, 3): sum_m w rest seen^T
-    U, _, Vt = np.linalg.svd(H)
-    d = np.sign(np.linalg.det(np.einsum("nji,nkj->nik", Vt, U)))  # det(V U^T)
-    D = np.broadcast_to(np.eye(3), H.shape).copy()
-    D[:, 2, 2] = np.where(d == 0, 1.0, d)
-    return np.einsum("nji,njk,nlk->nil", Vt, D, U)  # V D U^T
-
-
 def _place_down(x: np.ndarray, free: np.ndarray, lengths: np.ndarray, parents: tuple[int, ...],
                 plan: _RigidPlan) -> np.ndarray:
     """Every synthesised joint set from its (already set) parent, depth by depth: on the line from its parent to
@@ -848,7 +781,7 @@ def _place_down(x: np.ndarray, free: np.ndarray, lengths: np.ndarray, parents: t
             kids, dirs = by_parent[int(p)]
             rest = dirs[:, :, None] * lengths[kids][:, None]  # (k, 3, N)
             seen = x[kids] - x[p]
-            R = _weighted_kabsch(rest, seen, np.where(free[kids], 1.0, _GIVEN_WEIGHT))
+            R = kabsch(rest.transpose(2, 0, 1), seen.transpose(2, 0, 1), np.where(free[kids], 1.0, _GIVEN_WEIGHT).T)
             placed = x[p] + np.einsum("nij,kjn->kin", R, rest)
             x[kids] = np.where(free[kids][:, None], placed, x[kids])
     return x

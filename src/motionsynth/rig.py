@@ -49,6 +49,7 @@ import numpy as np
 
 from motionsynth.errors import RigError
 from motionsynth.formats.records import loads_record
+from motionsynth.geometry import best_rotation
 from motionsynth.skeleton import Skeleton, ancestors, children_of, levels_of, topological_order
 
 #: What ``joint_map=`` accepts besides a `JointMap`: ``"auto"``, a path to a JSON map file, or a dict.
@@ -431,7 +432,7 @@ class RigFit:
                 ref_off = np.broadcast_to(rest[e] - rest[a], (len(t), 3))
             for k in range(K):
                 cur = out[k, t][:, ring] - out[k, t, a][:, None]
-                rot = _best_rotation(ref_vec, cur)
+                rot = best_rotation(ref_vec, cur)
                 out[k, t, e] = out[k, t, a] + np.einsum("nij,nj->ni", rot, ref_off)
         return out.astype(np.float32)
 
@@ -462,50 +463,6 @@ def _neighbours(jm: JointMap, a: int) -> list[int]:
     for n in first:
         more += [k for k in ring(n) if k != a and k not in more]
     return more
-
-
-def _best_rotation(ref: np.ndarray, cur: np.ndarray) -> np.ndarray:
-    """(n, 3, 3) rotations R with R @ ref[:, k] ~ cur[:, k] (least squares over k; one vector: the shortest
-    swing onto it; none: identity)."""
-    n, R = ref.shape[:2]
-    if R == 0:
-        return np.broadcast_to(np.eye(3), (n, 3, 3)).copy()
-    if R == 1:
-        return _swing(ref[:, 0], cur[:, 0])
-    H = np.einsum("nki,nkj->nij", ref, cur)
-    U, S, Vt = np.linalg.svd(H)
-    degenerate = S[:, 1] < 1e-9 * np.maximum(S[:, 0], 1e-12)
-    d = np.sign(np.linalg.det(np.einsum("nji,nkj->nik", Vt, U)))
-    D = np.broadcast_to(np.eye(3), H.shape).copy()
-    D[:, 2, 2] = np.where(d == 0, 1.0, d)
-    rot = np.einsum("nji,njk,nlk->nil", Vt, D, U)
-    if degenerate.any():  # collinear vectors: the swing of the longest
-        longest = np.linalg.norm(ref, axis=-1).argmax(axis=1)
-        rows = np.flatnonzero(degenerate)
-        rot[rows] = _swing(ref[rows, longest[rows]], cur[rows, longest[rows]])
-    return rot
-
-
-def _swing(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """(n, 3, 3) shortest rotations turning directions a (n, 3) onto b (n, 3) (identity where either is zero)."""
-    na, nb = np.linalg.norm(a, axis=-1), np.linalg.norm(b, axis=-1)
-    ok = (na > 1e-12) & (nb > 1e-12)
-    au = np.where(ok[:, None], a / np.where(ok, na, 1)[:, None], [1.0, 0.0, 0.0])
-    bu = np.where(ok[:, None], b / np.where(ok, nb, 1)[:, None], [1.0, 0.0, 0.0])
-    v = np.cross(au, bu)
-    c = np.einsum("ni,ni->n", au, bu)
-    vx = np.zeros((len(a), 3, 3))
-    vx[:, 0, 1], vx[:, 0, 2], vx[:, 1, 0] = -v[:, 2], v[:, 1], v[:, 2]
-    vx[:, 1, 2], vx[:, 2, 0], vx[:, 2, 1] = -v[:, 0], -v[:, 1], v[:, 0]
-    opposite = c < -1 + 1e-9
-    factor = np.where(opposite, 0.0, 1.0 / np.where(opposite, 1.0, 1.0 + c))
-    rot = np.eye(3) + vx + np.einsum("nij,njk->nik", vx, vx) * factor[:, None, None]
-    if opposite.any():  # half a turn about any axis normal to a
-        for i in np.flatnonzero(opposite):
-            axis = np.cross(au[i], [1.0, 0.0, 0.0] if abs(au[i, 0]) < 0.9 else [0.0, 1.0, 0.0])
-            axis /= np.linalg.norm(axis)
-            rot[i] = 2 * np.outer(axis, axis) - np.eye(3)
-    return rot
 
 
 def _names(names: Sequence[str], n: int = 12) -> str:

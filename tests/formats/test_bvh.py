@@ -11,7 +11,8 @@ from scipy.spatial.transform import Rotation
 
 from motionsynth.formats import FormatError, read_cmu_expmap
 from motionsynth.formats.bandai import labels as bandai_labels
-from motionsynth.formats.bvh import BVHFitWarning, BVHHierarchy, _kabsch, _swing, read_bvh, write_bvh
+from motionsynth.formats.bvh import BVHFitWarning, BVHHierarchy, read_bvh, write_bvh
+from motionsynth.geometry import kabsch, swing
 from motionsynth.motion import Motion
 from motionsynth.skeleton import BODY_PARTS, Skeleton
 
@@ -389,10 +390,10 @@ def test_kabsch_recovers_rotations_and_swing_maps_directions():
     truth = Rotation.random(50, random_state=2).as_matrix()
     rest = rng.normal(size=(3, 3))
     seen = np.einsum("tij,kj->tki", truth, rest)
-    np.testing.assert_allclose(_kabsch(rest, seen), truth, atol=1e-9)
+    np.testing.assert_allclose(kabsch(rest, seen), truth, atol=1e-9)
     a = np.array([0.0, 1.0, 0.0])
     b = np.concatenate([rng.normal(size=(20, 3)), [[0.0, -2.0, 0.0]]])  # the last one is opposite to a
-    R = _swing(a, b)
+    R = swing(a, b, sequence=True)
     np.testing.assert_allclose(np.einsum("tij,j->ti", R, a), b / np.linalg.norm(b, axis=1, keepdims=True),
                                atol=1e-9)
     # shortest swing: no twist about a, i.e. the rotation axis is perpendicular to a

@@ -12,7 +12,8 @@ from motionsynth import baselines, metrics
 from motionsynth.evaluation.common import (BANDAI_FPS, EvalResult, EvaluationError, Table, bandai_joint_names,
                                            checkpoint_name, clips, even_subsample, expect, label_index,
                                            load_synthesizer, progress_bar, starts_by_clip, windows_of)
-from motionsynth.representation import facing_pairs, rotate_windows
+from motionsynth.geometry import rotate_windows
+from motionsynth.representation import facing_pairs
 
 LAFAN_CONTEXT, LAFAN_GAPS = 10, (5, 15, 30)
 #: LaFAN1's published baselines (Harvey et al. 2020, Table 1, L2P at gaps 5 / 15 / 30), on LaFAN1, not Bandai.

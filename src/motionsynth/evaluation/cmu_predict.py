@@ -15,6 +15,7 @@ from motionsynth.evaluation.common import (EvalResult, EvaluationError, Table, c
                                            expect, load_synthesizer, progress_bar)
 from motionsynth.formats.expmap import (CMU_OFFSET_SCALE, CMU_OFFSETS_X70, CMU_PARENTS, CMU_SKELETON, CMU_UNIT_M,
                                         expmap_forward_kinematics, read_float_table)
+from motionsynth.geometry import kabsch
 from motionsynth.paths import dataset_dir
 
 #: The 8 actions of the published CMU protocol (MSR-GCN's and PGBIG's averages cover all 8), in report order.
@@ -95,13 +96,9 @@ def remove_root_cmu(positions_m: np.ndarray) -> np.ndarray:
     p = np.asarray(positions_m, np.float64)
     rel = p - p[..., :1, :]
     rest = CMU_SKELETON.offsets[[2, 8]].astype(np.float64)  # (2, 3): hips relative to the root at rest
-    # Row vectors, as the loaders: rel[j] = local[j] @ R. Procrustes: R = U V^T from the SVD of rest^T @ observed.
-    h = np.einsum("ki,...kj->...ij", rest, rel[..., [2, 8], :])
-    u, _, vt = np.linalg.svd(h)
-    d = np.sign(np.linalg.det(u @ vt))
-    u[..., :, 2] *= d[..., None]
-    R = u @ vt
-    local = np.einsum("...jk,...lk->...jl", rel, R)  # rel @ R^T
+    # Kabsch's R turns column vectors: rel[j] = R @ local[j], so the row vectors of the loaders are local = rel @ R
+    R = kabsch(rest, rel[..., [2, 8], :])
+    local = rel @ R
     return (local / CMU_LOADER_UNIT_M).astype(np.float32)
 
 

@@ -14,7 +14,7 @@ from motionsynth.evaluation.common import (EvalResult, EvaluationError, Table, c
                                            even_subsample, group, load_synthesizer, progress_bar, starts_by_clip,
                                            windows_of)
 from motionsynth.formats.expmap import CMU_SKELETON
-from motionsynth.representation import rotate_about_y
+from motionsynth.geometry import rotate_about_y
 
 COMPLETION_PARTS = ("left_arm", "right_arm", "left_leg", "right_leg", "upper_body", "lower_body")
 COMPLETION_RATIOS = (0.3, 0.5, 0.7)

@@ -43,6 +43,7 @@ from motionsynth.errors import SizeLimitError
 from motionsynth.formats import bandai
 from motionsynth.formats.expmap import FormatError
 from motionsynth.formats.records import loads_record
+from motionsynth.geometry import kabsch, swing
 from motionsynth.motion import MAX_FPS, MIN_FPS, Motion
 from motionsynth.skeleton import MAX_DEPTH, MAX_JOINTS, Skeleton, children_of, derive_parts
 
@@ -979,69 +980,20 @@ def _fit_rotation(rest: np.ndarray, seen: np.ndarray, hint_rest: np.ndarray, hin
     if len(rest) > 1:
         unit = rest / np.linalg.norm(rest, axis=1, keepdims=True)
         if np.linalg.matrix_rank(unit, tol=1e-3) >= 2:
-            return _kabsch(rest, seen)
+            return kabsch(rest, seen)
     longest = int(np.argmax(np.linalg.norm(rest, axis=1)))
-    swing = _swing(rest[longest], seen[:, longest])
+    turn = swing(rest[longest], seen[:, longest], sequence=True)
     if len(hint_rest) == 0:
-        return swing
+        return turn
     # Twist about the observed bone axis u that best turns the swung hint vectors onto the observed ones.
-    u = np.einsum("tij,j->ti", swing, rest[longest] / np.linalg.norm(rest[longest]))
-    turned = np.einsum("tij,kj->tki", swing, hint_rest)
+    u = np.einsum("tij,j->ti", turn, rest[longest] / np.linalg.norm(rest[longest]))
+    turned = np.einsum("tij,kj->tki", turn, hint_rest)
     a = turned - np.einsum("tki,ti->tk", turned, u)[..., None] * u[:, None]
     b = hint_seen - np.einsum("tki,ti->tk", hint_seen, u)[..., None] * u[:, None]
     sin = np.einsum("ti,tki->t", u, np.cross(a, b))
     cos = np.einsum("tki,tki->t", a, b)
     angle = np.where(np.hypot(sin, cos) > 1e-12, np.arctan2(sin, cos), 0.0)
-    return Rotation.from_rotvec(u * angle[:, None]).as_matrix() @ swing
-
-
-def _swing(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """(T, 3, 3) shortest rotations taking direction ``a`` (3,) onto ``b`` (T, 3).
-
-    Where ``b`` is zero the previous frame's rotation is kept; where it is opposite to ``a`` the axis is carried
-    over from the previous frame, so that the twist stays continuous.
-    """
-    T = b.shape[0]
-    a = a / np.linalg.norm(a)
-    nb = np.linalg.norm(b, axis=1)
-    ok = nb > 1e-9
-    bu = np.where(ok[:, None], b / np.where(ok, nb, 1.0)[:, None], a)
-    axis = np.cross(a, bu)
-    s = np.linalg.norm(axis, axis=1)
-    c = bu @ a
-    angle = np.arctan2(s, c)
-    rotvec = np.where((s > 1e-9)[:, None], axis / np.maximum(s, 1e-12)[:, None] * angle[:, None], 0.0)
-    opposite = (s <= 1e-9) & (c < 0)
-    if opposite.any():  # 180 degrees: any axis normal to a works; keep the previous frame's
-        perp = np.cross(a, [1.0, 0.0, 0.0] if abs(a[0]) < 0.9 else [0.0, 1.0, 0.0])
-        prev = perp / np.linalg.norm(perp)
-        for t in range(T):
-            if opposite[t]:
-                rotvec[t] = prev * np.pi
-            elif s[t] > 1e-9:
-                prev = axis[t] / s[t]
-    out = Rotation.from_rotvec(rotvec).as_matrix()
-    if not ok.all():  # a collapsed bone says nothing: hold the last rotation that was pinned down
-        last = np.eye(3)
-        for t in range(T):
-            if ok[t]:
-                last = out[t]
-            else:
-                out[t] = last
-    return out
-
-
-def _kabsch(rest: np.ndarray, seen: np.ndarray) -> np.ndarray:
-    """(T, 3, 3) least-squares rotations L minimising sum_k |L rest_k - seen_tk|^2, batched over frames.
-
-    scipy's ``Rotation.align_vectors`` solves the same problem one frame at a time; this is its batched form.
-    """
-    H = np.einsum("ki,tkj->tij", rest, seen)  # sum_k rest_k seen_k^T
-    U, _, Vt = np.linalg.svd(H)
-    d = np.sign(np.linalg.det(np.einsum("tji,tkj->tik", Vt, U)))  # det(V U^T)
-    D = np.broadcast_to(np.eye(3), H.shape).copy()
-    D[:, 2, 2] = np.where(d == 0, 1.0, d)
-    return np.einsum("tji,tjk,tlk->til", Vt, D, U)  # V D U^T
+    return Rotation.from_rotvec(u * angle[:, None]).as_matrix() @ turn
 
 
 def _channel_values(channels: Sequence[str], translation: np.ndarray, local: np.ndarray) -> np.ndarray:
