@@ -10,7 +10,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 PACKAGE = REPO / "src" / "motionsynth"
 #: The data's path, first to last; a module may import from its own entry and the entries before it.
-PATH = ("errors", "paths", "hardware", "geometry", "skeleton", "motion", "formats", "rig", "representation", "baselines",
+PATH = ("errors", "paths", "hardware", "geometry", "skeleton", "motion", "bones", "formats", "rig", "representation", "baselines",
         "datasets", "masks", "config", "layers", "transformer", "model", "losses", "checkpoint", "train", "synthesize", "metrics", "evaluation", "render",
         "demo", "web", "cli", "__init__", "__main__")
 

@@ -11,8 +11,8 @@ import torch
 from motionsynth import losses as L
 from motionsynth.datasets import WindowDataset, load_clips
 from motionsynth.masks import parse_mask
-from motionsynth.representation import (Normalizer, Representation, facing_pairs, heading_angles,
-                                         interpolate_in_time, rotate_about_y, rotate_windows, to_features)
+from motionsynth.geometry import heading_angles, rotate_about_y, rotate_windows
+from motionsynth.representation import Normalizer, Representation, facing_pairs, interpolate_in_time, to_features
 
 
 @pytest.fixture(scope="module")
@@ -232,7 +232,7 @@ def test_interpolate_in_time_is_linear_between_given_frames_and_holds_the_ends()
 
 
 def test_hold_bone_lengths_moves_only_synthesised_joints_to_their_lengths():
-    from motionsynth.representation import bone_lengths_of, hold_bone_lengths
+    from motionsynth.bones import bone_lengths_of, hold_bone_lengths
 
     parents = [-1, 0, 1, 2]  # a chain: root, a, b, tip; bones of 1 m
     rest = np.array([0.0, 1.0, 1.0, 1.0])
@@ -276,7 +276,7 @@ def _visit_bones_one_by_one(positions, mask, parents, lengths, rounds=20):
 @pytest.mark.parametrize("name", ["cmu", "bandai"])
 def test_bone_waves_visit_every_bone_in_order_and_reproduce_the_one_by_one_projection(name):
     import motionsynth
-    from motionsynth.representation import bone_waves, hold_bone_lengths
+    from motionsynth.bones import bone_waves, hold_bone_lengths
     from motionsynth.skeleton import topological_order
 
     skeleton = motionsynth.load(name).skeleton
@@ -354,7 +354,7 @@ def test_holding_a_rigid_skeleton_keeps_given_joints_lengths_and_sibling_sets(na
     import motionsynth
     from motionsynth.formats.bvh import BVHFitWarning, write_bvh_report
     from motionsynth.motion import Motion
-    from motionsynth.representation import hold_bone_lengths
+    from motionsynth.bones import hold_bone_lengths
 
     skeleton = motionsynth.load(name).skeleton
     truth = _rigid_poses(skeleton, 24, seed=1)
@@ -387,7 +387,7 @@ def test_a_rigid_hold_turns_a_sibling_set_as_one():
     back into its rest arrangement as one (weighting the given spine), the knee below stays where it was as far
     as its bone allows, the bones keep their lengths; with ``offsets`` left out the set stays as the decoder left
     it."""
-    from motionsynth.representation import hold_bone_lengths
+    from motionsynth.bones import hold_bone_lengths
     from motionsynth.skeleton import Skeleton
 
     offsets = np.array([[0, 1, 0], [0, 0.2, 0], [0.1, -0.05, 0], [-0.1, -0.05, 0], [0, -0.4, 0], [0, -0.4, 0]],
@@ -415,7 +415,7 @@ def test_a_rigid_hold_reaches_a_given_joint_across_a_nearly_straight_chain():
     """A finger chain between a given wrist and a given fingertip, nearly straight, with a zero-length joint
     (CMU's ``*_dup``) in it: the bone-by-bone projection crawls there (a CMU sample's BVH landed 1-3 mm off);
     with ``offsets`` every bone comes out at its length to a micrometre."""
-    from motionsynth.representation import hold_bone_lengths
+    from motionsynth.bones import hold_bone_lengths
     from motionsynth.skeleton import Skeleton
 
     offsets = np.array([[0, 1, 0], [0.19, 0, 0], [0, 0, 0], [0.037, 0, 0], [0.030, 0, 0]], np.float32)
@@ -506,7 +506,7 @@ def test_a_joint_between_two_neighbours_closer_than_its_bones_differ_stays_near_
     """A folded chain: the two given neighbours of a joint 1 mm apart, its bones 0.30 and 0.25 m. No point is at
     both lengths; the joint goes to the point on their axis that splits the misfit (0.275 m from each, about),
     where it used to fly to (0.3^2 - 0.25^2) / 2 mm = 13.75 m."""
-    from motionsynth.representation import _solve_nodes
+    from motionsynth.bones import _solve_nodes
 
     a, b = np.zeros(3), np.array([0.001, 0.0, 0.0])
     for La, Lb in ((0.30, 0.25), (0.25, 0.30)):

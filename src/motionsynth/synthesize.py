@@ -34,7 +34,8 @@ from motionsynth.errors import CheckpointError, SynthesisError
 from motionsynth.masks import MaskSpec, parse_mask, validate_mask
 from motionsynth.model import CVAE, LatentBank
 from motionsynth.motion import Motion
-from motionsynth.representation import Representation, bone_lengths_of, hold_bone_lengths
+from motionsynth.bones import bone_lengths_of, hold_bone_lengths
+from motionsynth.representation import Representation
 from motionsynth.rig import JointMap, describe_mismatch, resolve_joint_map
 from motionsynth.skeleton import Skeleton
 

@@ -693,7 +693,7 @@ def write_bvh_report(motion: Motion, path: str | Path, rotation_order: str | Non
 
     A BVH skeleton is rigid where a motion need not be: joints that hang from one parent (Bandai-Namco's hips and
     both legs, its chest, neck and shoulders) keep their rest arrangement in the file. `Synthesizer.keep_bones`
-    makes every sample a pose of the rigid skeleton (`representation.hold_bone_lengths` with the skeleton's
+    makes every sample a pose of the rigid skeleton (`bones.hold_bone_lengths` with the skeleton's
     offsets: bones at their lengths, sibling sets in their rest arrangement), so its file lands within a
     millimetre of it; what given joints leave (a chain between given joints that did not converge, given joints
     out of the rest arrangement), or any other motion whose bones stretch, the report says, never hidden.
