@@ -4,7 +4,7 @@ arguments of `read_bvh` and `read_arrays`."""
 
 from __future__ import annotations
 
-import time
+import re
 
 import numpy as np
 import pytest
@@ -45,25 +45,27 @@ def wide_bvh(joints: int, channels_each: int = 3) -> str:
 
 
 def refused_fast(path, limit: str, **kw) -> SizeLimitError:
-    start = time.perf_counter()
+    """The reader refuses ``path`` naming ``limit``, at the line where the limit is crossed: the work it does is
+    bounded by the limit, not by the file (how long that takes: benchmarks/bench_limits.py)."""
     with pytest.raises(SizeLimitError) as caught:
         read_bvh(path, **kw)
-    seconds = time.perf_counter() - start
-    assert seconds < 1.0, f"{path.name} took {seconds:.2f} s to refuse"
     message = str(caught.value)
+    stopped_at = int(re.search(r"line (\d+)", message).group(1))
+    lines = path.read_text().count("\n")
+    assert lines < 5000 or stopped_at < 0.6 * lines, f"{path.name}: refused at line {stopped_at} of {lines}"
     assert message.startswith(str(path)) and f"the limit is {limit}=" in message and "line " in message, message
     assert isinstance(caught.value, FormatError) and caught.value.limit == limit
     return caught.value
 
 
-def test_a_5000_deep_chain_is_refused_within_a_second_naming_max_depth(tmp_path):
+def test_a_5000_deep_chain_is_refused_where_it_crosses_max_depth(tmp_path):
     path = tmp_path / "deep.bvh"
     path.write_text(chain_bvh(5000))
     e = refused_fast(path, "max_depth")
     assert e.value == MAX_DEPTH and f"nests deeper than {MAX_DEPTH} levels" in str(e)
 
 
-def test_a_100000_joint_skeleton_is_refused_within_a_second_naming_max_joints(tmp_path):
+def test_a_100000_joint_skeleton_is_refused_where_it_crosses_max_joints(tmp_path):
     path = tmp_path / "wide.bvh"
     path.write_text(wide_bvh(100_000))
     e = refused_fast(path, "max_joints")

@@ -10,7 +10,7 @@ against the real app (TestClient for the headers, one real socket), and uploads 
 from __future__ import annotations
 
 import http.client
-import time
+import re
 from urllib.parse import urlsplit
 
 import pytest
@@ -199,12 +199,13 @@ def test_the_skeleton_limits_are_stated_in_info(client):
 
 @pytest.mark.parametrize("name, data, limit", [("deep.bvh", chain(5000), "max_depth"),
                                                ("wide.bvh", wide(100_000), "max_joints")])
-def test_absurd_skeletons_are_refused_within_a_second_naming_the_limit(client, name, data, limit):
-    start = time.perf_counter()
+def test_absurd_skeletons_are_refused_where_they_cross_the_limit(client, name, data, limit):
+    """A 413 naming the limit, from the line where the upload crosses it: the server's work is bounded by its
+    limits, not by the file (how long it takes: benchmarks/bench_limits.py)."""
     r = upload(client, name, data)
-    seconds = time.perf_counter() - start
     detail(r, 413, f"file: {name}: line ", f"limits.{limit} in GET /api/info")
-    assert seconds < 1.0, f"{name} took {seconds:.2f} s to refuse"
+    stopped_at = int(re.search(r"line (\d+)", r.json()["detail"]).group(1))
+    assert stopped_at < 0.1 * data.count(b"\n"), (stopped_at, data.count(b"\n"))
 
 
 def test_skeletons_within_the_limits_are_read_and_the_limits_are_the_servers(double, tmp_path):
