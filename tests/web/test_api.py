@@ -111,12 +111,13 @@ def test_openapi_schema_lists_the_api():
     paths = schema["paths"]
     for path, methods in {"/api/motions": {"post", "get"}, "/api/motions/{motion_id}": {"get", "delete"},
                           "/api/motions/{motion_id}/download": {"get"}, "/api/demos": {"get"},
+                          "/api/motions/{motion_id}/bvh-fit": {"get"},
                           "/api/demos/open": {"post"}, "/api/masks": {"post"}, "/api/jobs": {"post", "get"},
                           "/api/jobs/{job_id}": {"get", "delete"}, "/api/info": {"get"}}.items():
         assert methods <= set(paths[path]), path
     assert "multipart/form-data" in paths["/api/motions"]["post"]["requestBody"]["content"]
     models = schema["components"]["schemas"]
-    assert {"JobRequest", "JobStatus", "MotionFrames", "MotionInfo", "MaskRequest"} <= set(models)
+    assert {"JobRequest", "JobStatus", "MotionFrames", "MotionInfo", "MaskRequest", "BVHFit"} <= set(models)
     assert models["JobRequest"]["additionalProperties"] is False
 
 
@@ -363,6 +364,32 @@ def test_bandai_bvh_round_trip_through_a_job(data_root, double, tmp_path):
         assert r.content.decode().splitlines()[1] == "ROOT joint_Root"
         assert np.abs(back.positions - samples[1]).max() < 1e-3
         assert list(client.app_state.workdir.iterdir()) == []  # no labels file left beside the download
+
+
+def test_the_bvh_fit_residual_is_given_before_the_download_and_with_it(data_root, tmp_path):
+    """GET /api/motions/{id}/bvh-fit measures the BVH download's fit (the page shows it beside the button); the
+    download carries the same figure in its headers. A hand whose bone stretches by 3 cm cannot be fitted."""
+    clip = formats.load(data_root / BANDAI_CLIP)
+    hand = clip.skeleton.index("Hand_R")
+    pos = clip.positions.copy()
+    bone = pos[:, hand] - pos[:, clip.skeleton.parents[hand]]
+    stretch = 0.03 * np.sin(np.linspace(0, np.pi, clip.num_frames))[:, None]  # 0 to 3 cm longer, and back
+    pos[:, hand] += stretch * bone / np.linalg.norm(bone, axis=-1, keepdims=True)
+    formats.save(clip.with_positions(pos), tmp_path / "stretched.npz")
+    with serve() as client:
+        exact = upload(client, "walk.bvh", (data_root / BANDAI_CLIP).read_bytes()).json()["id"]
+        stretched = upload(client, "stretched.npz", (tmp_path / "stretched.npz").read_bytes()).json()["id"]
+        fit = client.get(f"/api/motions/{exact}/bvh-fit").json()
+        assert fit["ok"] and fit["residual_max_mm"] < 0.1 and fit["warning"] is None, fit
+        bad = client.get(f"/api/motions/{stretched}/bvh-fit").json()
+        assert not bad["ok"] and 5 < bad["residual_max_mm"] < 30 and bad["worst_joint"] == "Hand_R", bad
+        assert "Hand_R" in bad["warning"] and "walk" not in bad["warning"] and "download-" not in bad["warning"]
+        r = client.get(f"/api/motions/{stretched}/download?format=bvh")
+        assert float(r.headers["x-bvh-residual-max-mm"]) == pytest.approx(bad["residual_max_mm"], abs=1e-3)
+        assert float(r.headers["x-bvh-residual-mean-mm"]) == pytest.approx(bad["residual_mean_mm"], abs=1e-3)
+        assert "x-bvh-residual-max-mm" not in client.get(f"/api/motions/{exact}/download?format=npz").headers
+        assert_error(client.get("/api/motions/nope/bvh-fit"), 404, "motion_id")
+        assert list(client.app_state.workdir.iterdir()) == []  # measured, not kept
 
 
 def test_cmu_text_upload_with_an_explicit_mask_downloads_as_npz(data_root, double, tmp_path):

@@ -53,6 +53,7 @@ from starlette.concurrency import run_in_threadpool
 from swagger_ui_bundle import swagger_ui_path
 
 from motionsynth.errors import USER_ERRORS, SizeLimitError
+from motionsynth.formats.bvh import BVHWriteReport
 from motionsynth.motion import Motion
 from motionsynth.web import schemas
 from motionsynth.web.demos import DemoEntry, find_demo_clips
@@ -100,6 +101,7 @@ class StoredMotion:
     job_id: str | None = None
     mask: np.ndarray | None = None  # (T, J) bool for samples: the mask they were completed from
     download: str | None = None  # file name stem for downloads (samples: <clip>_<task>_<seed>_sample<k>)
+    bvh_fit: schemas.BVHFit | None = None  # the BVH download's fit residual, once measured (the motion never changes)
 
     def info(self) -> schemas.MotionInfo:
         m = self.motion
@@ -442,11 +444,25 @@ def create_app(synthesizer: Any = None, *, models: ModelRegistry | None = None,
     async def download(motion_id: str, format: Literal["bvh", "npz"] = Query("bvh")) -> Response:
         """The motion as BVH (`motionsynth.formats.bvh.write_bvh`) or npz (`motionsynth.formats.save`)."""
         item = store.get(motion_id)
-        data = await run_in_threadpool(_write_motion, item.motion, format, workdir, item.mask)
+        data, report = await run_in_threadpool(_write_motion, item.motion, format, workdir, item.mask)
         filename = _safe_filename(item.download or item.name, f".{format}")
         media = "text/plain; charset=utf-8" if format == "bvh" else "application/octet-stream"
-        return Response(data, media_type=media,
-                        headers={"Content-Disposition": f'attachment; filename="{filename}"'})
+        headers = {"Content-Disposition": f'attachment; filename="{filename}"'}
+        if report is not None:
+            headers.update(_fit_headers(_remember_fit(item, report)))
+        return Response(data, media_type=media, headers=headers)
+
+    @api.get("/api/motions/{motion_id}/bvh-fit", response_model=schemas.BVHFit, tags=["motions"],
+             responses={404: err, 500: err})
+    async def bvh_fit(motion_id: str) -> schemas.BVHFit:
+        """How closely the motion's BVH download reproduces its positions: the page shows it beside the download
+        button before anyone downloads, so the file is written and measured here (once per motion), not kept."""
+        item = store.get(motion_id)
+        if item.bvh_fit is None:
+            _, report = await run_in_threadpool(_write_motion, item.motion, "bvh", workdir)
+            _remember_fit(item, report)
+        assert item.bvh_fit is not None
+        return item.bvh_fit
 
     # ------------------------------------------------------------------ masks
     @api.post("/api/masks", response_model=schemas.MaskResponse, tags=["synthesis"], responses={404: err, 422: err})
@@ -587,23 +603,48 @@ def _load_demo(entry: DemoEntry) -> Motion:
     return replace(motion, labels={**entry.labels, **motion.labels}, source=entry.path.name)
 
 
-def _write_motion(motion: Motion, fmt: str, workdir: Path, mask: np.ndarray | None = None) -> bytes:
+def _write_motion(motion: Motion, fmt: str, workdir: Path, mask: np.ndarray | None = None
+                  ) -> tuple[bytes, BVHWriteReport | None]:
+    """The file's bytes, and for a BVH the report of its fit residual (None for npz, which stores positions)."""
     from motionsynth import formats
 
     path = workdir / f"download-{uuid.uuid4().hex}.{fmt}"
     try:
+        report = None
         if fmt == "bvh":
-            from motionsynth.formats.bvh import write_bvh
+            from motionsynth.formats.bvh import write_bvh_report
 
-            write_bvh(motion, path, labels_file=False)  # one file: no labels.json beside it
+            report = write_bvh_report(motion, path, labels_file=False)  # one file: no labels.json beside it
         else:  # a sample's npz keeps the mask it was completed from ("mask", True = given)
             fits = mask is not None and mask.shape == motion.positions.shape[:2]
             formats.save(motion, path, **({"mask": mask} if fits else {}))
-        return path.read_bytes()
+        return path.read_bytes(), report
     except Exception as e:
         raise HTTPException(500, f"format: could not write {fmt}: {type(e).__name__}: {e}") from None
     finally:
         path.unlink(missing_ok=True)
+
+
+def _remember_fit(item: StoredMotion, report: BVHWriteReport) -> schemas.BVHFit:
+    """Keep (and log) a BVH's fit residual on the motion it was written from; the fit, as the API gives it."""
+    # The report's warning starts with the temporary file's path; the motion's name says more.
+    warning = report.warning().split(": ", 1)[1] if report.warning() else None
+    if item.bvh_fit is None:  # log once per motion, not once per download
+        if warning is None:
+            log.info("%s: %s", item.name, report.summary())
+        else:
+            log.warning("%s: %s", item.name, warning)
+    item.bvh_fit = schemas.BVHFit(motion_id=item.id, residual_max_mm=report.residual_max * 1e3,
+                                  residual_mean_mm=report.residual_mean * 1e3, worst_joint=report.worst_joint,
+                                  worst_frame=report.worst_frame, ok=report.ok, summary=report.summary(),
+                                  warning=warning)
+    return item.bvh_fit
+
+
+def _fit_headers(fit: schemas.BVHFit) -> dict[str, str]:
+    """The fit residual of a BVH download, in headers (the file itself has no place for it)."""
+    return {"X-BVH-Residual-Max-Mm": f"{fit.residual_max_mm:.4f}",
+            "X-BVH-Residual-Mean-Mm": f"{fit.residual_mean_mm:.4f}"}
 
 
 def _parse_spec(spec: str, motion: Motion, seed: int | None = None, field: str = "mask") -> np.ndarray:

@@ -165,5 +165,20 @@ class JobStatus(BaseModel):
     mask: list[str] | None = Field(None, description="the mask used, '1' = given (complete jobs)")
 
 
+class BVHFit(BaseModel):
+    """How closely a motion's BVH download reproduces its joint positions (`motionsynth.formats.bvh.BVHWriteReport`):
+    a BVH skeleton is rigid where a motion need not be, so the file may land a little off its positions."""
+
+    motion_id: str
+    residual_max_mm: float = Field(description="largest distance, mm, over every frame and joint, between the "
+                                               "positions a BVH reader computes from the file and the motion's")
+    residual_mean_mm: float = Field(description="mean of those distances, mm")
+    worst_joint: str = Field(description="where the largest distance is")
+    worst_frame: int
+    ok: bool = Field(description="within 1 mm everywhere")
+    summary: str = Field(description="one line, as the server logs it")
+    warning: str | None = Field(None, description="why the file is off by more than 1 mm, when it is")
+
+
 class ErrorResponse(BaseModel):
     detail: str
