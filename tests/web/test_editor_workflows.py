@@ -118,9 +118,18 @@ class Editor:
         if shift:
             page.keyboard.up("Shift")
 
+    def reveal(self, selector: str) -> None:
+        """Unfold the side panel's section that holds ``selector``, as a person would (a short window folds the
+        sections used longest ago)."""
+        self.page.evaluate("""(sel) => {
+            const section = document.querySelector(sel).closest('.panel[data-section]');
+            if (section && section.classList.contains('folded')) section.querySelector('.fold').click();
+        }""", selector)
+
     def synthesize(self, samples: int = 2, timeout_s: float = 120) -> dict:
         page = self.page
         runs = len(self.summary()["runs"])
+        self.reveal("#synthesize")
         page.fill("#samples", str(samples))
         page.click("#synthesize")
         page.wait_for_function(f"window.motionsynthEditor.summary().runs.length > {runs} || "
@@ -506,11 +515,12 @@ def test_the_layout_works_at_small_window_sizes(editor, width, height):
     problems = _unreachable(page)
     assert problems == [], problems
     for name in ("#synthesize", "#dl-bvh", "#use-as-input", "#loop", "#zoom-in", "#brush", "#model", "#temperature",
-                 ".sample-card[data-index='2'] .reroll", ".run-row[data-index='0']"):
+                 ".sample-card[data-index='2'] .reroll", ".run-row[data-index='0']", "#part-chips .chip"):
+        ed.reveal(name)
         page.locator(name).first.scroll_into_view_if_needed()
         assert page.locator(name).first.is_visible(), name
     if SCREENSHOTS:
-        page.locator("#samples-panel").scroll_into_view_if_needed()
+        ed.reveal(".sample-card")
         page.keyboard.press("f")
         page.wait_for_timeout(400)
         ed.screenshot(f"docs/editor_{width}x{height}.png")
@@ -565,6 +575,7 @@ def test_toasts_cover_no_control(editor):
     last = "Number((document.querySelector('#toasts').lastChild || {dataset: {}}).dataset.n || 0)"
     for _ in range(3):  # errors pile up: a long message, several times
         n = page.evaluate(last)
+        ed.reveal("#mask-spec")
         page.fill("#mask-spec", "joints:tail_and_wings_and_other_parts_this_skeleton_does_not_have@3-9")
         page.click("#apply-spec")
         page.wait_for_function(f"{last} > {n} && "
@@ -580,6 +591,7 @@ def test_toasts_cover_no_control(editor):
     covered = [c["name"] for c in controls for t in toasts if _overlap(c, t)]
     assert covered == [], covered
     for name in ("#dl-bvh", "#dl-npz", "#use-as-input"):
+        ed.reveal(name)
         assert not any(_overlap(page.locator(name).bounding_box(), t) for t in toasts), name
 
 
@@ -613,3 +625,166 @@ def test_feet_on_the_ground_are_coloured(editor):
     assert not page.is_checked("#contacts")
     page.wait_for_timeout(300)
     assert green_pixels() == 0
+
+
+# ---------------------------------------------------------------------------------------------- 6. issue 28
+def test_each_clip_keeps_its_own_undo_history_mask_and_runs_across_clip_switches(editor):
+    ed = editor()
+    page = ed.page
+    ed.open_demo(BANDAI_CLIP)
+    ed.pause()
+    ed.drag_row0(40, 60)
+    first = ed.summary()["missing"]
+    ed.drag_row0(120, 150)
+    second = ed.summary()["missing"]
+    runs = ed.synthesize(samples=2)["runs"]
+    assert ed.summary()["undo"] == 3
+
+    other = ed.open_demo(CMU_CLIP)  # another clip: a history of its own, empty
+    assert (other["undo"], other["redo"], other["missing"], other["runs"]) == (0, 0, 0, [])
+    assert other["savedClips"] == [f"demo:{BANDAI_CLIP}"]
+    ed.pause()
+    ed.drag_row0(100, 200)
+    cmu_missing = ed.summary()["missing"]
+    assert ed.summary()["undo"] == 1
+
+    back = ed.open_demo(BANDAI_CLIP)  # opened again (a new motion id on the server): its own history is back
+    assert back["clip"] == f"demo:{BANDAI_CLIP}" and back["source"]["id"] != other["source"]["id"]
+    assert (back["undo"], back["missing"], back["runs"]) == (3, second, runs)
+    assert "undo steps are back" in page.text_content("#toasts")
+    page.keyboard.press("Control+z")
+    assert ed.summary()["runs"] == [] and ed.summary()["missing"] == second
+    page.keyboard.press("Control+z")
+    assert ed.summary()["missing"] == first
+    page.keyboard.press("Control+Shift+z")
+    page.keyboard.press("Control+Shift+z")
+    assert ed.summary()["runs"] == runs
+    # A restored run's sample is drawn again on the clip's new motion id.
+    old = ed.summary()["samples"][1]
+    ed.reveal(".sample-card")
+    page.click(".sample-card[data-index='1'] .reroll")
+    page.wait_for_function(f"window.motionsynthEditor.summary().samples[1] !== {old!r}")
+
+    cmu = ed.open_demo(CMU_CLIP)
+    assert (cmu["undo"], cmu["missing"]) == (1, cmu_missing)
+    page.keyboard.press("Control+z")
+    assert ed.summary()["missing"] == 0
+
+
+def _key_pixels(ed, frame: int, row: int) -> int:
+    """Pixels of the key markers' yellow (#ffd54a) around ``frame`` in timeline row ``row``."""
+    from PIL import Image
+
+    box = ed.timeline_box()
+    x, y = ed.x_of(frame), box["y"] + 24 + row * 20 + 3 + 17 / 2
+    clip = {"x": x - 6, "y": y - 6, "width": 12, "height": 12}
+    rgb = np.asarray(Image.open(io.BytesIO(ed.page.screenshot(clip=clip))).convert("RGB"), dtype=np.int16)
+    return int((np.abs(rgb - [255, 213, 74]).sum(axis=-1) < 60).sum())
+
+
+def test_key_markers_mark_body_parts_keyed_on_their_own_as_well_as_whole_poses(editor):
+    ed = editor()
+    page = ed.page
+    ed.open_demo(BANDAI_CLIP)
+    ed.pause()
+    ed.drag_row0(40, 90)
+    rows = page.evaluate("window.motionsynthEditor.summary().partMarkers")
+    assert list(rows) == ["Head", "Torso", "Left arm", "Right arm", "Left leg", "Right leg"]
+    assert all(frames == [] for frames in rows.values())
+    left_arm_row = 1 + list(rows).index("Left arm")
+
+    # The left arm alone keyed at frame 60 (select it, K): a marker in its row, none on the ruler.
+    f = ed.seek(60)
+    ed.reveal("#part-chips")
+    page.click("#part-chips .chip[data-part=left_arm]")
+    page.keyboard.press("k")
+    summary = ed.summary()
+    assert summary["partMarkers"]["Left arm"] == [f] and summary["partMarkers"]["Right arm"] == []
+    assert f not in summary["markers"]
+    assert _key_pixels(ed, f, left_arm_row) > 10 and _key_pixels(ed, f, left_arm_row + 1) == 0
+    assert "1 part key" in page.text_content("#mask-summary")
+    page.keyboard.press("k")  # K again takes the part's key away
+    assert ed.summary()["partMarkers"]["Left arm"] == [] and _key_pixels(ed, f, left_arm_row) == 0
+
+    # Nothing selected, K keys the whole pose: a marker on the ruler, not repeated in every row.
+    page.keyboard.press("Escape")
+    page.keyboard.press("Escape")
+    f = ed.seek(70)
+    page.keyboard.press("k")
+    summary = ed.summary()
+    assert f in summary["markers"] and all(f not in frames for frames in summary["partMarkers"].values())
+    assert _key_pixels(ed, f, left_arm_row) == 0
+    # The legs given over 75-76 inside the gap: two frames, not keys; one frame alone is.
+    page.keyboard.press("Control+z")
+    page.keyboard.press("Control+z")
+    page.keyboard.press("Control+z")
+    assert ed.summary()["missing"] > 0 and ed.summary()["markers"] == []
+
+
+def test_the_side_panel_fits_800x600_without_scrolling_by_folding_what_was_used_longest_ago(editor):
+    ed = editor(800, 600)
+    page = ed.page
+    fits = "(() => { const s = document.querySelector('#sidebar'); return [s.scrollHeight, s.clientHeight]; })()"
+
+    def assert_fits(when: str) -> None:
+        page.wait_for_timeout(50)  # (the panel refits as its content changes, before the next frame)
+        scroll, client = page.evaluate(fits)
+        assert scroll <= client, (when, scroll, client, ed.summary()["sections"])
+
+    assert_fits("empty page")
+    ed.open_demo(BANDAI_CLIP)
+    ed.pause()
+    assert_fits("a clip open")
+    ed.seek(112)
+    page.click("[data-preset=inbetween]")
+    page.wait_for_function("window.motionsynthEditor.summary().missing > 0")
+    assert_fits("a preset's fields")
+    ed.synthesize(samples=3)
+    assert ed.summary()["sections"]["samples"]  # the samples are shown when they come
+    assert_fits("3 samples")
+    ed.synthesize(samples=16)
+    assert_fits("16 samples and 2 runs")  # the sample list scrolls inside its section, the panel does not
+    # Each section opens from its header, and the panel still fits: the one used longest ago folds.
+    for name in ("synthesis", "body", "task", "samples"):
+        page.click(f"[data-section={name}] .fold")
+        sections = ed.summary()["sections"]
+        assert sections[name] and sum(sections.values()) < 4, (name, sections)
+        assert_fits(f"{name} opened")
+        box = page.locator(f"[data-section={name}]").bounding_box()
+        side = page.locator("#sidebar").bounding_box()
+        assert side["y"] - 0.5 <= box["y"] and box["y"] + box["height"] <= side["y"] + side["height"] + 0.5
+    # A section folded by hand stays folded.
+    page.click("[data-section=samples] .fold")
+    page.set_viewport_size({"width": 800, "height": 1200})  # (17 skeletons in software WebGL: frames are slow)
+    page.wait_for_function("(s => s.task && s.body && s.synthesis)(window.motionsynthEditor.summary().sections)")
+    assert not ed.summary()["sections"]["samples"]
+
+
+def test_the_bvh_fit_residual_is_shown_beside_the_download_button(editor, server):
+    ed = editor(1024, 700)
+    page = ed.page
+    ed.open_demo(BANDAI_CLIP)
+    ed.pause()
+    page.click("[data-preset=inbetween]")
+    page.wait_for_function("window.motionsynthEditor.summary().missing > 0")
+    assert page.is_hidden("#bvh-fit")  # no sample chosen, nothing to download
+    ed.synthesize(samples=2)
+    ed.reveal("#dl-bvh")
+    for k in (0, 1):
+        page.click(f".sample-card[data-index='{k}']")
+        sample = ed.summary()["samples"][k]
+        page.wait_for_function(f"document.querySelector('#bvh-fit').dataset.motion === {sample!r} && "
+                               "document.querySelector('#bvh-fit').textContent.includes('mm')")
+        fit = page.evaluate(f"fetch('/api/motions/{sample}/bvh-fit', {{headers: {AUTH_JS}}}).then(r => r.json())")
+        text = page.text_content("#bvh-fit")
+        shown = "< 0.01 mm" if fit["residual_max_mm"] < 0.01 else f"{fit['residual_max_mm']:.2f} mm"
+        assert text == f"fit {shown}", (text, fit)
+        assert fit["summary"] in page.get_attribute("#bvh-fit", "title")
+        assert ("ok" in page.get_attribute("#bvh-fit", "class")) == fit["ok"]
+        # Beside the button: on its row, right after it.
+        button, label = page.locator("#dl-bvh").bounding_box(), page.locator("#bvh-fit").bounding_box()
+        assert abs((button["y"] + button["height"] / 2) - (label["y"] + label["height"] / 2)) < 4
+        assert 0 <= label["x"] - (button["x"] + button["width"]) < 20
+        with page.expect_download() as info:
+            page.click("#dl-bvh")
+        assert info.value.suggested_filename.endswith(f"_sample{k + 1}.bvh")

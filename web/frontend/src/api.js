@@ -63,6 +63,7 @@ export const api = {
   createJob: (request) => call('POST', '/api/jobs', request),
   job: (id) => call('GET', `/api/jobs/${encodeURIComponent(id)}`),
   cancelJob: (id) => call('DELETE', `/api/jobs/${encodeURIComponent(id)}`),
+  bvhFit: (id) => call('GET', `/api/motions/${encodeURIComponent(id)}/bvh-fit`),
   // A plain link cannot send a header: the token goes in its query.
   downloadUrl: (id, format) => `/api/motions/${encodeURIComponent(id)}/download?format=${format}` +
     (token ? `&token=${encodeURIComponent(token)}` : ''),

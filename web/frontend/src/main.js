@@ -3,7 +3,8 @@
 import './style.css';
 import * as THREE from 'three';
 import { api, maskToArray, rowsToMask, toMotion } from './api.js';
-import { Timeline } from './timeline.js';
+import { Timeline, isKeyAt } from './timeline.js';
+import { Sidebar } from './sidebar.js';
 import { Viewer } from './viewer.js';
 
 const $ = (id) => document.getElementById(id);
@@ -34,12 +35,15 @@ const CONTACT_HEIGHT = 0.05;
 const CONTACT_SPEED = 0.4;
 const FOOT = /(foot|toe|ankle|heel)/i;
 const MAX_UNDO = 200;
+// Clips whose edits (mask, runs, undo history) are kept for when they are opened again; the oldest go first.
+const MAX_SESSIONS = 8;
 
 const state = {
   info: null,
   models: [], // GET /api/info's models
   modelName: null, // the model the next job uses
   source: null, // the motion being edited (see api.toMotion)
+  clipKey: null, // which clip it is, across openings (see clipKeyOf*): its session in ``sessions``
   mask: null, // Uint8Array (T * J), 1 = given
   maskSpec: null, // the mask text the mask came from, null once painted by hand
   selection: new Set(),
@@ -64,9 +68,12 @@ const state = {
   redo: [],
 };
 let runCounter = 0;
+// clip key -> the edits of a clip that is not open: opening it again brings them back (mask, runs, undo, redo).
+const sessions = new Map();
 
 let viewer;
 let timeline;
+let sidebar;
 
 const samplesOf = (run) => (run ? run.samples : []);
 const currentRun = () => state.runs[state.run] || null;
@@ -237,6 +244,7 @@ function updateSynthButton() {
 // ------------------------------------------------------------------------------------------------ opening
 async function init() {
   viewer = new Viewer($('view3d'), $('viewport'));
+  sidebar = new Sidebar($('sidebar'));
   timeline = new Timeline($('timeline'), {
     onScrub: (frame) => seek(frame),
     onPaint: paintRange,
@@ -248,7 +256,8 @@ async function init() {
     onHover: (h) => {
       if (!h || !state.source) return;
       const row = h.row >= 0 ? timeline.rows[h.row] : null;
-      $('hud-hover').textContent = `frame ${h.frame}${row ? ` · ${row.label}` : ''}`;
+      const partKey = h.row > 0 && timeline.partMarkers[h.row].includes(h.frame);
+      $('hud-hover').textContent = `frame ${h.frame}${row ? ` · ${row.label}` : ''}${partKey ? ' key' : ''}`;
     },
     onRange: rangeChanged,
     onView: () => updateZoomButtons(),
@@ -321,7 +330,7 @@ async function openPicked() {
   }
   await withBusy('Opening…', async () => {
     const info = await api.openDemo(value.slice(5));
-    await openMotion(info.id);
+    await openMotion(info.id, value); // a demo is the same clip each time it is opened, under a new motion id
   });
 }
 
@@ -334,7 +343,7 @@ async function uploadFile(file) {
   }
   await withBusy(`Uploading ${file.name}…`, async () => {
     const info = await api.upload(file);
-    await openMotion(info.id);
+    await openMotion(info.id, `upload:${file.name}:${file.size}:${file.lastModified}`);
     if (info.models && info.models.length) {
       toast(`Opened ${info.name}: ${info.frames} frames at ${info.fps} fps, ${info.joints} joints`);
     }
@@ -358,12 +367,36 @@ async function withBusy(text, fn) {
   }
 }
 
-async function openMotion(id) {
-  setSource(toMotion(await api.motion(id)));
+async function openMotion(id, clipKey) {
+  setSource(toMotion(await api.motion(id)), clipKey);
 }
 
-function setSource(motion) {
+/** Keep the open clip's edits (mask, runs, undo and redo) for when it is opened again. */
+function saveSession() {
+  if (!state.source || !state.clipKey) return;
+  sessions.delete(state.clipKey); // (re)inserted last: the newest
+  sessions.set(state.clipKey, { T: state.source.T, J: state.source.J, mask: state.mask, maskSpec: state.maskSpec,
+    runs: state.runs, run: state.run, chosen: state.chosen, chosenByRun: new Map(state.chosenByRun),
+    undo: state.undo, redo: state.redo });
+  while (sessions.size > MAX_SESSIONS) sessions.delete(sessions.keys().next().value);
+}
+
+/** Bring back the saved edits of clip ``key`` (when it is the same shape as ``motion``); whether there were any. */
+function restoreSession(key, motion) {
+  const saved = sessions.get(key);
+  sessions.delete(key); // it is the open clip's now
+  if (!saved || saved.T !== motion.T || saved.J !== motion.J) return false;
+  Object.assign(state, { mask: saved.mask, maskSpec: saved.maskSpec, runs: saved.runs, run: saved.run,
+    chosen: saved.chosen, undo: saved.undo, redo: saved.redo });
+  for (const [id, k] of saved.chosenByRun) state.chosenByRun.set(id, k);
+  return true;
+}
+
+/** Open ``motion`` for editing; ``clipKey`` names the clip across openings (default: the motion itself). */
+function setSource(motion, clipKey = `motion:${motion.id}`) {
+  saveSession();
   state.source = motion;
+  state.clipKey = clipKey;
   state.mask = new Uint8Array(motion.T * motion.J).fill(1);
   state.maskSpec = 'full';
   state.selection.clear();
@@ -377,6 +410,7 @@ function setSource(motion) {
   state.preset = null;
   state.presetValues = null;
   state.time = 0;
+  const restored = restoreSession(clipKey, motion);
   setPlaying(true);
   const rows = [{ label: 'All joints', joints: [] }];
   const has = (p) => motion.parts[p] && motion.parts[p].length > 0; // a BVH without arms has empty arm parts
@@ -406,13 +440,18 @@ function setSource(motion) {
   }
   buildChips();
   selectionChanged();
-  renderPresetFields();
+  if (restored) syncPresetFromSpec();
+  else renderPresetFields();
   renderSamples();
   renderRuns();
   rebuildRigs(true);
   maskChanged();
   updateUndoButtons();
   updateZoomButtons();
+  if (restored) {
+    toast(`${motion.name} again: its mask, ${state.runs.length} run${state.runs.length === 1 ? '' : 's'} and ` +
+      `${state.undo.length} undo step${state.undo.length === 1 ? '' : 's'} are back`);
+  }
 }
 
 // ------------------------------------------------------------------------------------------------ 3D scene
@@ -744,12 +783,26 @@ function markRange(given) {
   handEdited();
 }
 
+/** The share of ``joints`` given at frame ``t``. */
+function givenShare(joints, t) {
+  const { J } = state.source;
+  return joints.reduce((n, j) => n + state.mask[t * J + j], 0) / joints.length;
+}
+
+/** Whether frame ``f`` is a key frame of ``joints`` (a whole pose, a body part or the selection). */
+function isKeyFor(joints, f) {
+  const lo = Math.max(0, f - 1);
+  const hi = Math.min(state.source.T - 1, f + 1);
+  const shares = Float32Array.from({ length: hi - lo + 1 }, (_, i) => givenShare(joints, lo + i));
+  return isKeyAt(shares, f - lo);
+}
+
+/** K: the playhead's frame becomes a key of the selected joints (else of the whole pose), or stops being one. */
 function toggleKeyframe() {
   if (!state.source) return;
   const f = currentFrame();
   const joints = targetJoints(0);
-  const { J } = state.source;
-  const isKey = joints.every((j) => state.mask[f * J + j]) && timeline.markers.includes(f);
+  const isKey = isKeyFor(joints, f);
   pushUndo(isKey ? `remove key ${f}` : `key ${f}`);
   setFrames(f, f, joints, !isKey);
   handEdited();
@@ -768,10 +821,12 @@ function maskChanged() {
   }
   const pct = (100 * missing) / (T * J);
   const keys = timeline.markers.length;
+  const partKeys = new Set(timeline.partMarkers.flat()).size;
   $('mask-summary').textContent = missing === 0
     ? 'Nothing to synthesise yet: pick a task or drag on the timeline.'
     : `${pct.toFixed(pct < 10 ? 1 : 0)}% to synthesise · ${framesTouched} of ${T} frames touched` +
-      (keys ? ` · ${keys} key frame${keys > 1 ? 's' : ''}` : '');
+      (keys ? ` · ${keys} key frame${keys > 1 ? 's' : ''}` : '') +
+      (partKeys ? ` · ${partKeys} part key${partKeys > 1 ? 's' : ''}` : '');
   $('mask-summary').classList.toggle('empty', missing === 0);
   $('mask-spec').value = state.maskSpec && state.maskSpec !== 'full' ? state.maskSpec : '';
   $('mask-spec').placeholder = state.maskSpec === null ? 'painted by hand' : 'mask text, e.g. inbetween:10:30';
@@ -1221,7 +1276,7 @@ async function runJob(request, { openAsInput = false, label = null } = {}) {
   state.time = 0;
   rebuildRigs(true);
   setPlaying(true);
-  $('samples-panel').scrollIntoView({ block: 'nearest' });
+  sidebar.show('samples');
   toast(`${motions.length} sample${motions.length > 1 ? 's' : ''} ready in ${seconds} s (${job.model})`);
 }
 
@@ -1235,7 +1290,8 @@ async function reroll(k) {
   const seed = random32();
   let result;
   try {
-    result = await waitForJob({ ...run.request, samples: 1, seed });
+    // The clip's motion id of today: a clip opened again (its runs restored) has a new one.
+    result = await waitForJob({ ...run.request, motion_id: state.source.id, samples: 1, seed });
   } catch (err) {
     fail(err);
     return;
@@ -1383,7 +1439,42 @@ function updateChosen() {
     }
   }
   $('use-as-input').disabled = !s;
+  showBvhFit(s ? s.motion : null);
   highlightChosen();
+}
+
+/** Beside the download button: how far the BVH file lands from the sample (a BVH skeleton is rigid, a sample's
+ * bones may stretch), so that nobody learns it only after importing the file. */
+async function showBvhFit(motion) {
+  const el = $('bvh-fit');
+  el.dataset.motion = motion ? motion.id : '';
+  if (!motion) {
+    el.hidden = true;
+    return;
+  }
+  if (!motion.bvhFit) {
+    el.hidden = false;
+    el.className = 'bvh-fit';
+    el.textContent = 'fit …';
+    el.title = 'Measuring how closely the BVH file reproduces this sample';
+    try {
+      motion.bvhFit = await api.bvhFit(motion.id);
+    } catch (err) {
+      if (el.dataset.motion === motion.id) el.hidden = true;
+      console.warn(err);
+      return;
+    }
+  }
+  if (el.dataset.motion !== motion.id) return; // another sample was chosen meanwhile
+  const fit = motion.bvhFit;
+  el.hidden = false;
+  el.className = `bvh-fit ${fit.ok ? 'ok' : 'bad'}`;
+  el.textContent = `fit ${formatMm(fit.residual_max_mm)}`;
+  el.title = `${fit.summary}${fit.warning ? `\n${fit.warning}` : ''}`;
+}
+
+function formatMm(mm) {
+  return mm < 0.01 ? '< 0.01 mm' : `${mm.toFixed(mm < 10 ? 2 : 0)} mm`;
 }
 
 // ------------------------------------------------------------------------------------------------ shortcuts sheet
@@ -1617,9 +1708,15 @@ window.motionsynthEditor = {
     run: state.run,
     undo: state.undo.length,
     redo: state.redo.length,
+    clip: state.clipKey,
+    savedClips: [...sessions.keys()],
     view: timeline ? timeline.view() : null,
     range: state.range,
     markers: timeline ? timeline.markers.slice() : [],
+    sections: sidebar ? sidebar.state() : {},
+    // Per timeline row (a body part, by its label): its own key frames, where the whole pose is not keyed.
+    partMarkers: timeline ? Object.fromEntries(timeline.rows.slice(1)
+      .map((row, i) => [row.label, timeline.partMarkers[i + 1]])) : {},
   }),
   /** The mask's missing frames (any joint missing) as [first, last] runs. */
   gaps: () => {

@@ -2,7 +2,8 @@
 // Each cell shows how much of that part is given at that frame; dragging paints a frame range given or missing,
 // Shift+drag selects a range, a click (or a drag on the ruler) moves the playhead. The wheel (or zoomBy) zooms
 // around the pointer, Shift+wheel pans; when zoomed, the strip at the bottom shows the visible part of the clip
-// and can be dragged. Key frames (given frames between missing ones) are marked on the ruler.
+// and can be dragged. Key frames (given frames between missing ones) are marked on the ruler; a body part keyed on
+// its own (a hand given inside a gap) is marked in its row.
 
 const LABEL_W = 112;
 const RULER_H = 24;
@@ -45,7 +46,8 @@ export class Timeline {
     this.brushGiven = false;
     this.activeRows = new Set();
     this.range = null; // {a, b}: frames a..b, both included
-    this.markers = []; // key frames
+    this.markers = []; // key frames (whole poses)
+    this.partMarkers = []; // per row: frames where that row's joints are keyed and the whole pose is not
     this.v0 = 0; // the visible frames: [v0, v1)
     this.v1 = 1;
     this.layer = document.createElement('canvas');
@@ -103,6 +105,9 @@ export class Timeline {
       return f;
     });
     this.markers = keyFrames(this.fractions[0] || new Float32Array(0));
+    // Row 0 is every joint (or the selection, drawn from every joint): its keys are the whole-pose markers.
+    const whole = new Set(this.markers);
+    this.partMarkers = this.fractions.map((frac, r) => (r === 0 ? [] : keyFrames(frac).filter((t) => !whole.has(t))));
     this.redrawLayer();
     this.draw();
   }
@@ -236,6 +241,7 @@ export class Timeline {
       }
     });
     this._drawMarkers(ctx);
+    this._drawPartMarkers(ctx);
     this._drawOverview(ctx);
   }
 
@@ -276,6 +282,27 @@ export class Timeline {
       ctx.closePath();
       ctx.fill();
     }
+  }
+
+  _drawPartMarkers(ctx) {
+    ctx.fillStyle = COLORS.key;
+    ctx.strokeStyle = COLORS.bg; // an outline keeps the diamond apart from a grey (given) cell
+    ctx.lineWidth = 1;
+    this.partMarkers.forEach((frames, r) => {
+      const cy = RULER_H + r * (ROW_H + ROW_GAP) + ROW_GAP + ROW_H / 2;
+      for (const f of frames) {
+        if (f + 1 < this.v0 || f > this.v1) continue;
+        const x = this.xOf(f + 0.5);
+        ctx.beginPath();
+        ctx.moveTo(x, cy - 5);
+        ctx.lineTo(x + 5, cy);
+        ctx.lineTo(x, cy + 5);
+        ctx.lineTo(x - 5, cy);
+        ctx.closePath();
+        ctx.fill();
+        ctx.stroke();
+      }
+    });
   }
 
   _drawOverview(ctx) {
@@ -439,17 +466,18 @@ export class Timeline {
   }
 }
 
-/** Key frames of a mask (given share per frame): fully given frames whose neighbours are mostly missing. */
+/** Whether frame ``t`` is a key frame of ``frac`` (given share per frame): fully given, its neighbours mostly
+ * missing. */
+export function isKeyAt(frac, t) {
+  if (frac[t] < 0.999) return false;
+  const before = t > 0 ? frac[t - 1] : null;
+  const after = t < frac.length - 1 ? frac[t + 1] : null;
+  return (before !== null || after !== null) && (before === null || before < 0.5) && (after === null || after < 0.5);
+}
+
+/** The key frames of ``frac`` (see isKeyAt). */
 export function keyFrames(frac) {
   const out = [];
-  const T = frac.length;
-  for (let t = 0; t < T; t++) {
-    if (frac[t] < 0.999) continue;
-    const before = t > 0 ? frac[t - 1] : null;
-    const after = t < T - 1 ? frac[t + 1] : null;
-    if ((before !== null || after !== null) && (before === null || before < 0.5) && (after === null || after < 0.5)) {
-      out.push(t);
-    }
-  }
+  for (let t = 0; t < frac.length; t++) if (isKeyAt(frac, t)) out.push(t);
   return out;
 }
