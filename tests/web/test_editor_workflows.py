@@ -87,6 +87,12 @@ class Editor:
                                "window.motionsynthEditor.summary().source !== null")
         return self.summary()
 
+    def open_paused(self, demo_id: str) -> dict:
+        """Open a demo clip and stop its playback, so that the playhead stays where a test puts it."""
+        self.open_demo(demo_id)
+        self.pause()
+        return self.summary()
+
     def pause(self) -> None:
         if self.summary()["playing"]:
             self.page.click("#play")
@@ -521,6 +527,7 @@ def test_the_layout_works_at_small_window_sizes(editor, width, height):
         assert page.locator(name).first.is_visible(), name
     if SCREENSHOTS:
         ed.reveal(".sample-card")
+        page.evaluate("document.querySelector('#samples-panel .panel-body').scrollTop = 0")  # (the first sample)
         page.keyboard.press("f")
         page.wait_for_timeout(400)
         ed.screenshot(f"docs/editor_{width}x{height}.png")
@@ -631,8 +638,7 @@ def test_feet_on_the_ground_are_coloured(editor):
 def test_each_clip_keeps_its_own_undo_history_mask_and_runs_across_clip_switches(editor):
     ed = editor()
     page = ed.page
-    ed.open_demo(BANDAI_CLIP)
-    ed.pause()
+    ed.open_paused(BANDAI_CLIP)
     ed.drag_row0(40, 60)
     first = ed.summary()["missing"]
     ed.drag_row0(120, 150)
@@ -685,8 +691,7 @@ def _key_pixels(ed, frame: int, row: int) -> int:
 def test_key_markers_mark_body_parts_keyed_on_their_own_as_well_as_whole_poses(editor):
     ed = editor()
     page = ed.page
-    ed.open_demo(BANDAI_CLIP)
-    ed.pause()
+    ed.open_paused(BANDAI_CLIP)
     ed.drag_row0(40, 90)
     rows = page.evaluate("window.motionsynthEditor.summary().partMarkers")
     assert list(rows) == ["Head", "Torso", "Left arm", "Right arm", "Left leg", "Right leg"]
@@ -732,8 +737,7 @@ def test_the_side_panel_fits_800x600_without_scrolling_by_folding_what_was_used_
         assert scroll <= client, (when, scroll, client, ed.summary()["sections"])
 
     assert_fits("empty page")
-    ed.open_demo(BANDAI_CLIP)
-    ed.pause()
+    ed.open_paused(BANDAI_CLIP)
     assert_fits("a clip open")
     ed.seek(112)
     page.click("[data-preset=inbetween]")
@@ -763,8 +767,7 @@ def test_the_side_panel_fits_800x600_without_scrolling_by_folding_what_was_used_
 def test_the_bvh_fit_residual_is_shown_beside_the_download_button(editor, server):
     ed = editor(1024, 700)
     page = ed.page
-    ed.open_demo(BANDAI_CLIP)
-    ed.pause()
+    ed.open_paused(BANDAI_CLIP)
     page.click("[data-preset=inbetween]")
     page.wait_for_function("window.motionsynthEditor.summary().missing > 0")
     assert page.is_hidden("#bvh-fit")  # no sample chosen, nothing to download

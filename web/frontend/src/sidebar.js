@@ -69,8 +69,8 @@ export class Sidebar {
     for (const section of byRecent) {
       this._setOpen(section, true);
       if (this._overflows()) {
-        this._setOpen(section, false);
-        return;
+        this._setOpen(section, false); // no room for it; a shorter one may still fit
+        continue;
       }
       this.foldedForRoom.delete(section);
     }
