@@ -7,7 +7,9 @@ shipped models (a job of a few samples takes well under a second on a CPU); they
 model takes refused before queueing, a 120 Hz clip kept at 120 Hz through synthesis and "Use as input", undo/redo
 of mask edits and runs, earlier runs, re-rolling one sample, the temperature, timeline zoom, range selection, key
 frame markers, presets placed at the playhead, the Gap field's limits, the layout at 800x600 and 1024x700, the
-keyboard (Space, ``?``), toasts that cover no control, and the foot-contact display.
+keyboard (Space, ``?``), toasts that cover no control, the foot-contact display, and issue 28's leftovers: undo
+history per clip across clip switches, key markers per body part, a side panel that fits 800x600 without scrolling,
+and the BVH fit residual beside the download button.
 
 With ``MOTIONSYNTH_SCREENSHOTS=1`` the tests also write docs/editor_bandai.png, docs/editor_800x600.png,
 docs/editor_1024x700.png and docs/editor_timeline.png (CI leaves docs alone).
