@@ -656,10 +656,14 @@ def test_each_clip_keeps_its_own_undo_history_mask_and_runs_across_clip_switches
     cmu_missing = ed.summary()["missing"]
     assert ed.summary()["undo"] == 1
 
+    # Every toast shown from here on, kept: a toast leaves after a few seconds, which a loaded machine can outlast
+    page.evaluate("window.toastLog = []; new MutationObserver(changes => changes.forEach(c => c.addedNodes.forEach("
+                  "n => window.toastLog.push(n.textContent)))).observe(document.querySelector('#toasts'), "
+                  "{childList: true})")
     back = ed.open_demo(BANDAI_CLIP)  # opened again (a new motion id on the server): its own history is back
     assert back["clip"] == f"demo:{BANDAI_CLIP}" and back["source"]["id"] != other["source"]["id"]
     assert (back["undo"], back["missing"], back["runs"]) == (3, second, runs)
-    assert "undo steps are back" in page.text_content("#toasts")
+    assert any("undo steps are back" in text for text in page.evaluate("window.toastLog"))
     page.keyboard.press("Control+z")
     assert ed.summary()["runs"] == [] and ed.summary()["missing"] == second
     page.keyboard.press("Control+z")
