@@ -35,6 +35,7 @@ from bench_train import bench_preset  # noqa: E402
 
 from motionsynth.config import Config, as_option, differences, preset  # noqa: E402
 from motionsynth.evaluation import clips, load_synthesizer  # noqa: E402
+from motionsynth.synthesize import SHIPPED  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "backbones.json"
 REQUEST_FRAMES = 128
@@ -70,7 +71,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     torch.set_num_threads(args.threads)
     print(hardware.describe(), flush=True)
-    folders = [ckpt.resolve(c) for c in args.checkpoints]
+    folders = [ckpt.resolve(SHIPPED.get(c, c)) for c in args.checkpoints]  # a shipped name, or a folder
     synths = [load_synthesizer(str(f), "cmu") for f in folders]
     clip = clips("cmu", "test", args.data_root, fps=synths[0].fps)[0].positions[:REQUEST_FRAMES]
     rows = [{"checkpoint": str(c), "step": s.record["step"], "backbone": s.record["config"]["model"].get("backbone",
