@@ -94,8 +94,8 @@ def test_the_array_reader_has_the_same_joint_and_depth_limits(tmp_path):
     sk = Skeleton("chain60", names, parents, np.zeros((J, 3), np.float32), derive_parts(names, parents))
     path = write_npz(Motion(np.zeros((3, J, 3), np.float32), sk, 30.0), tmp_path / "chain.npz")
     assert depth_of(parents) == J and read_arrays(path).num_joints == J
-    with pytest.raises(SizeLimitError, match=r"chain\.npz: skeleton 'chain60' has 60 joints; the limit is "
+    with pytest.raises(SizeLimitError, match=r"chain\.npz: the stored skeleton has 60 joints; the limit is "
                                              r"max_joints=59"):
-        read_arrays(path, max_joints=59)
+        read_arrays(path, max_joints=59)  # refused before the stored record is built into a skeleton
     with pytest.raises(SizeLimitError, match="nests 60 levels deep; the limit is max_depth=10"):
         formats.load(path, max_depth=10)

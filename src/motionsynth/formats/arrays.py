@@ -131,6 +131,10 @@ def read_arrays(path: str | Path, skeleton: Skeleton | str | Path | None = None,
             fmt = "npz"
             if "skeleton" in keys:
                 record = _json_entry(data, "skeleton", path)
+                names = record.get("joint_names") if isinstance(record, dict) else None
+                if isinstance(names, list) and len(names) > max_joints:  # before building it: that costs per joint
+                    raise SizeLimitError(path, f"the stored skeleton has {len(names)} joints", "max_joints",
+                                         max_joints)
                 try:
                     stored_skeleton = Skeleton.from_dict(record)
                 except SkeletonError as e:
