@@ -66,8 +66,8 @@ def probe(checkpoint: str, data_root: Path | None, count: int) -> dict:
         prior_out = model.sample(series, model_mask, base=base, noise=eps)
         saturation = saturated_hook[-1]
         out = model(series, model_mask, two_branch=False, noise=(eps, eps), base=base)
-        posterior_out = out["rec"][-1]
-        mu, logvar = out["posterior"]
+        posterior_out = out.rec[-1]
+        mu, logvar = out.posterior
         decode = lambda y: rep.decode(y.numpy(), windows, mask)
         pos_base, pos_prior, pos_post = decode(base), decode(prior_out), decode(posterior_out)
         score = scored_entries(mask, frames)

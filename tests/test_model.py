@@ -58,16 +58,16 @@ def test_forward_shapes_for_every_task_mask_and_scale(model64: CVAE, spec: str):
     action, style = labels([0, 8, -1], [6, -1, 3])
     out = model64(series, mask, action, style, base=series.clone())
     for path in ("rec", "gen"):
-        assert [tuple(o.shape) for o in out[path]] == [(B, K, T // 8), (B, K, T // 4), (B, K, T // 2), (B, K, T)]
-        assert all(torch.isfinite(o).all() for o in out[path])
+        assert [tuple(o.shape) for o in getattr(out, path)] == [(B, K, T // 8), (B, K, T // 4), (B, K, T // 2), (B, K, T)]
+        assert all(torch.isfinite(o).all() for o in getattr(out, path))
         # tanh outputs (the last one smoothed by a convex kernel) stay inside (-1, 1)
-        assert all(o.abs().max() <= 1.0 for o in out[path])
+        assert all(o.abs().max() <= 1.0 for o in getattr(out, path))
     for name in ("prior", "posterior"):
-        mu, logvar = out[name]
+        mu, logvar = getattr(out, name)
         assert mu.shape == logvar.shape == (B, Z, T // 8)
         assert logvar.min() >= -10.0 and logvar.max() <= 10.0  # clamped
     one_branch = model64(series, mask, action, style, two_branch=False)
-    assert "gen" not in one_branch and len(one_branch["rec"]) == 4
+    assert one_branch.gen is None and len(one_branch.rec) == 4
     sample = model64.sample(series, mask, action, style, generator=torch.Generator().manual_seed(1))
     assert sample.shape == (B, K, T) and torch.isfinite(sample).all()
 
@@ -157,7 +157,7 @@ def test_generator_without_spectral_norm_starts_at_its_base():
     assert (out - (m * series + (1 - m) * smoothed)).abs().max() < 1e-6
     # ... and it learns: one optimiser step moves the output layers off zero
     opt = torch.optim.Adam(cvae.parameters(), lr=1e-3)
-    rec = cvae.train()(series, mask, base=base)["rec"][-1]
+    rec = cvae.train()(series, mask, base=base).rec[-1]
     (rec - series).abs().mean().backward()
     opt.step()
     assert cvae.decoder.to_pose[-1].weight.abs().max() > 0
@@ -196,7 +196,7 @@ def test_ablation_switches_build_and_run(switch: dict):
     series, mask = batch(32, "predict:10")
     action, style = labels([0, 1, 2], [0, 1, 2])
     out = model(series, mask, action, style, base=series.clone())
-    loss = sum(o.abs().mean() for o in out["rec"] + out["gen"]) + out["prior"][0].pow(2).mean()
+    loss = sum(o.abs().mean() for o in out.rec + out.gen) + out.prior[0].pow(2).mean()
     loss.backward()
     grads = [p.grad for p in model.parameters()]
     assert all(g is not None and torch.isfinite(g).all() for g in grads)
@@ -399,5 +399,5 @@ def test_both_branches_in_one_decoder_pass_equal_two_passes():
         cond = model.decoder.condition(action, style, B, 32, series.device)
         mu, logvar = model.encoder.gaussian(model.encoder.prior_head, feats[-1])
         gen = model.decoder(mu + eps[1] * torch.exp(0.5 * logvar), feats, cond, series.clone())
-    for a, b in zip(out["gen"], gen):
+    for a, b in zip(out.gen, gen):
         torch.testing.assert_close(a, b, atol=1e-4, rtol=0)

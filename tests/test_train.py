@@ -507,7 +507,7 @@ def test_ddp_two_gloo_processes_match_one_process(data: Data, tmp_path: Path):
     ddp_model.load_state_dict({k[len("model."):]: v for k, v in r0["states"].items() if k.startswith("model.")})
     untrained = Trainer(ddp_config(), data).model
     batch = single.next_batch()
-    outputs = [m.eval().sample(batch["series"], batch["mask"], batch["action"], base=batch["base"],
+    outputs = [m.eval().sample(batch.series, batch.mask, batch.action, base=batch.base,
                                generator=torch.Generator().manual_seed(0)) for m in (ddp_model, single.model, untrained)]
     out_diff = (outputs[0] - outputs[1]).abs().max().item()
     trained_by = (outputs[1] - outputs[2]).abs().max().item()

@@ -33,12 +33,12 @@ def test_forward_shapes_for_every_task_mask_and_scale(spec: str):
     action, style = labels([0, 8, -1], [6, -1, 3])
     out = model(series, mask, action, style)
     for path in ("rec", "gen"):
-        assert [tuple(o.shape) for o in out[path]] == [(B, K, T // 8), (B, K, T // 4), (B, K, T // 2), (B, K, T)]
-        assert all(torch.isfinite(o).all() and o.abs().max() <= 1.0 for o in out[path])  # tanh, convex pooling
+        assert [tuple(o.shape) for o in getattr(out, path)] == [(B, K, T // 8), (B, K, T // 4), (B, K, T // 2), (B, K, T)]
+        assert all(torch.isfinite(o).all() and o.abs().max() <= 1.0 for o in getattr(out, path))  # tanh, convex pooling
     for name in ("prior", "posterior"):
-        mu, logvar = out[name]
+        mu, logvar = getattr(out, name)
         assert mu.shape == logvar.shape == (B, Z, T // 8)
-    assert "gen" not in model(series, mask, action, style, two_branch=False)
+    assert model(series, mask, action, style, two_branch=False).gen is None
 
 
 @pytest.mark.parametrize("spec", MASK_SPECS)
@@ -60,10 +60,10 @@ def test_a_fresh_residual_transformer_returns_its_base_and_learns_from_there():
     series, mask = batch(32, "inbetween:5:20")
     base = series.clone() * 0.5
     out = model(series, mask, *labels([0, 1, 2], [0, 0, 0]), base=base)
-    for scale in out["gen"] + out["rec"]:
+    for scale in out.gen + out.rec:
         T = scale.shape[-1]
         torch.testing.assert_close(scale, torch.nn.functional.adaptive_avg_pool1d(base, T), atol=1e-6, rtol=0)
-    loss = sum((o - torch.nn.functional.adaptive_avg_pool1d(series, o.shape[-1])).abs().mean() for o in out["rec"])
+    loss = sum((o - torch.nn.functional.adaptive_avg_pool1d(series, o.shape[-1])).abs().mean() for o in out.rec)
     loss.backward()
     assert model.decoder.to_pose.weight.grad.abs().sum() > 0
     assert all(p.grad is None or torch.isfinite(p.grad).all() for p in model.parameters())
@@ -124,7 +124,7 @@ def test_the_gated_residual_is_zero_on_given_entries(backbone: str):
     series, mask = batch(32, "random:0.5")
     base = series.clone()
     with torch.no_grad():
-        residual = model(series, mask, base=base, two_branch=False)["rec"][-1] - base
+        residual = model(series, mask, base=base, two_branch=False).rec[-1] - base
     given = CVAE.channel_mask(mask).bool()
     if backbone == "transformer":  # its smoothing runs on the residual, before the gate
         assert residual[given].abs().max() < 1e-6

@@ -86,6 +86,24 @@ def gaussian(head: nn.Module, top: torch.Tensor) -> tuple[torch.Tensor, torch.Te
 
 
 @dataclass
+class CVAEOutput:
+    """What a training forward pass of the CVAE returns (`motionsynth.model.CVAE.forward`).
+
+    ``rec`` and ``gen``: the reconstructive and generative paths' four output scales, [(B, K, T/8), (B, K, T/4),
+    (B, K, T/2), (B, K, T)] (``gen`` None for the one-branch CVAE); ``prior`` and ``posterior``: (mu, logvar)
+    of p(z | visible part) and q(z | missing part), each (B, Z, T/8)."""
+
+    rec: list[torch.Tensor]
+    prior: tuple[torch.Tensor, torch.Tensor]
+    posterior: tuple[torch.Tensor, torch.Tensor]
+    gen: list[torch.Tensor] | None = None
+
+    def synthesised(self) -> list[torch.Tensor]:
+        """The path that synthesises at inference: the generative one, or the posterior's in a one-branch CVAE."""
+        return self.gen if self.gen is not None else self.rec
+
+
+@dataclass
 class Condition:
     """What the labels and the time encoding do to a decoder pass: per block, its AAMs' modulations for each
     distinct label pair of the batch (`Decoder.condition`), and ``rows`` (B,), the pair of each batch row (None:

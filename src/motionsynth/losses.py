@@ -7,13 +7,31 @@ All reductions are means, so loss weights do not depend on batch size, window or
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Callable
 
 import torch
 import torch.nn.functional as F
 
 from motionsynth.config import TrainConfig
-from motionsynth.model import CVAE
+from motionsynth.model import CVAE, CVAEOutput
+
+
+@dataclass
+class TrainingBatch:
+    """One (rank's slice of a) training batch, as `motionsynth.train.Trainer.next_batch` builds it.
+
+    ``series`` and ``base`` (B, K, T): the normalised ground truth and the base fill of its missing entries;
+    ``mask`` (B, T, J) bool, True = given; ``action`` / ``style`` (B,) label indices with some dropped to -1
+    (no label), or None where the data has none; ``true_action`` (B,) the undropped actions (what the classifier
+    learns); ``noise`` the (posterior, prior) draws of z, each (B, Z, T/8)."""
+
+    series: torch.Tensor
+    base: torch.Tensor
+    mask: torch.Tensor
+    action: torch.Tensor | None
+    style: torch.Tensor | None
+    true_action: torch.Tensor | None
+    noise: tuple[torch.Tensor, torch.Tensor]
 
 
 def gaussian_kl(mu_p: torch.Tensor, logvar_p: torch.Tensor, mu_q: torch.Tensor, logvar_q: torch.Tensor) -> torch.Tensor:
@@ -199,14 +217,14 @@ def completed(series: torch.Tensor, synthesised: torch.Tensor, m: torch.Tensor) 
     return m * series + (1 - m) * synthesised
 
 
-def objective(out: dict[str, Any], batch: dict[str, Any], tc: TrainConfig,
+def objective(out: CVAEOutput, batch: TrainingBatch, tc: TrainConfig,
               space: Callable[[list[torch.Tensor]], list[torch.Tensor]], critics: Critics | None = None,
               share: Share = _one_process) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
     """The generator's loss of one batch and its terms (docs/design.md, "Training").
 
     Args:
-        out: the CVAE's outputs (``rec``/``gen`` lists of (B, K, T_s) series, ``posterior``, ``prior``).
-        batch: ``series`` (B, K, T), ``mask`` (B, T, J), ``action`` / ``style`` (B,) or None.
+        out: the CVAE's outputs (both paths' output scales, the posterior and the prior).
+        batch: the batch they came from.
         tc: the loss weights and switches.
         space: maps series to the space the appearance terms are measured in (positions, or the series).
         critics: the discriminators and classifier, None without the adversarial terms.
@@ -214,28 +232,28 @@ def objective(out: dict[str, Any], batch: dict[str, Any], tc: TrainConfig,
     Returns:
         (total, terms): the weighted sum and each unweighted term by name.
     """
-    x, mask = batch["series"], batch["mask"]
+    x, mask = batch.series, batch.mask
     m = CVAE.channel_mask(mask)
     visible_ratio = mask.float().mean(dim=(1, 2))
     logs: dict[str, torch.Tensor] = {}
     target = space([x])[0]
-    rec_space = space(out["rec"])
-    gen_space = space(out["gen"]) if tc.two_branch else None
+    rec_space = space(out.rec)
+    gen_space = space(out.gen) if tc.two_branch else None
     logs["app_rec"] = appearance_loss(rec_space, target)
-    logs["kl_rec"] = kl_reconstructive(out["posterior"], visible_ratio)
+    logs["kl_rec"] = kl_reconstructive(out.posterior, visible_ratio)
     if tc.two_branch:
-        sums = share([downsample(m, o.shape[-1]).sum() for o in out["gen"]])
+        sums = share([downsample(m, o.shape[-1]).sum() for o in out.gen])
         logs["app_gen"] = appearance_loss(gen_space, target, weight=m, weight_sums=sums)
-        logs["kl_gen"] = kl_generative(out["posterior"], out["prior"])
+        logs["kl_gen"] = kl_generative(out.posterior, out.prior)
     else:  # one-branch CVAE: z from the posterior only, the prior pulled towards it
-        logs["kl_gen"] = gaussian_kl(*out["posterior"], *out["prior"]).mean()
+        logs["kl_gen"] = gaussian_kl(*out.posterior, *out.prior).mean()
     total = tc.w_appearance * (logs["app_rec"] + logs.get("app_gen", 0.0)) + tc.w_kl * (
         logs["kl_rec"] + logs["kl_gen"])
     if tc.w_velocity:
         logs["vel_rec"] = velocity_loss(rec_space, target)
         total = total + tc.w_velocity * logs["vel_rec"]
         if tc.two_branch:
-            sums = share([velocity_weights(m, o.shape[-1]).sum() for o in out["gen"]])
+            sums = share([velocity_weights(m, o.shape[-1]).sum() for o in out.gen])
             logs["vel_gen"] = velocity_loss(gen_space, target, weight=m, weight_sums=sums)
             total = total + tc.w_velocity * logs["vel_gen"]
     if tc.w_speed:  # on the path that synthesises at inference (one branch: the posterior's)
@@ -244,35 +262,35 @@ def objective(out: dict[str, Any], batch: dict[str, Any], tc: TrainConfig,
         logs["speed_gen"] = speed_loss(synthesised, target, 1 - m, count=None if count is None else count[0])
         total = total + tc.w_speed * logs["speed_gen"]
     if critics is not None:
-        act, sty = batch["action"], batch["style"]
-        fake = completed(x, out["gen" if tc.two_branch else "rec"][-1], m)
+        act, sty = batch.action, batch.style
+        fake = completed(x, out.synthesised()[-1], m)
         logs["adv"] = lsgan_generator_loss(critics.disc(fake, act, sty))
         with torch.no_grad():  # the real series' features are targets only
             real_features = critics.disc_rec.features(x, act, sty)
-        logs["fm"] = feature_matching_loss(critics.disc_rec.features(out["rec"][-1], act, sty), real_features)
+        logs["fm"] = feature_matching_loss(critics.disc_rec.features(out.rec[-1], act, sty), real_features)
         total = total + tc.w_adversarial * logs["adv"] + tc.w_feature_matching * logs["fm"]
         if critics.classifier is not None:
-            known = share([(batch["action"] >= 0).sum()])
-            logs["cls_g"] = classifier_loss(critics.classifier(fake), batch["action"],
+            known = share([(batch.action >= 0).sum()])
+            logs["cls_g"] = classifier_loss(critics.classifier(fake), batch.action,
                                             count=None if known is None else known[0])
             total = total + tc.w_classifier * logs["cls_g"]
     return total, logs
 
 
-def critic_objective(out: dict[str, Any], batch: dict[str, Any], tc: TrainConfig, critics: Critics,
+def critic_objective(out: CVAEOutput, batch: TrainingBatch, tc: TrainConfig, critics: Critics,
                      share: Share = _one_process) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
     """The critics' loss of one batch: D and D_rec tell real series from (detached) syntheses, C learns the
     actions of real series. Same arguments as `objective`."""
-    x, act, sty = batch["series"], batch["action"], batch["style"]
-    m = CVAE.channel_mask(batch["mask"])
-    fake = completed(x, out["gen" if tc.two_branch else "rec"][-1], m)
-    rec = completed(x, out["rec"][-1], m)
+    x, act, sty = batch.series, batch.action, batch.style
+    m = CVAE.channel_mask(batch.mask)
+    fake = completed(x, out.synthesised()[-1], m)
+    rec = completed(x, out.rec[-1], m)
     logs = {"d": lsgan_discriminator_loss(critics.disc(x, act, sty), critics.disc(fake.detach(), act, sty)),
             "d_rec": lsgan_discriminator_loss(critics.disc_rec(x, act, sty), critics.disc_rec(rec.detach(), act, sty))}
     total = logs["d"] + logs["d_rec"]
     if critics.classifier is not None:
-        known = share([(batch["true_action"] >= 0).sum()])
-        logs["cls_real"] = classifier_loss(critics.classifier(x), batch["true_action"],
+        known = share([(batch.true_action >= 0).sum()])
+        logs["cls_real"] = classifier_loss(critics.classifier(x), batch.true_action,
                                            count=None if known is None else known[0])
         total = total + logs["cls_real"]
     return total, logs

@@ -16,8 +16,8 @@ import torch.nn.functional as F
 from torch.nn.utils.parametrizations import spectral_norm
 
 from motionsynth.config import ModelConfig
-from motionsynth.layers import (Condition, gaussian, group_rows, one_hot, pool_time, residual_gate,  # noqa: F401
-                                residual_gate_network, time_encoding, where_it_stands)
+from motionsynth.layers import (Condition, CVAEOutput, gaussian, group_rows, one_hot, pool_time,  # noqa: F401
+                                residual_gate, residual_gate_network, time_encoding, where_it_stands)
 
 LEAK = 0.1
 
@@ -296,7 +296,7 @@ class CVAE(nn.Module):
     def forward(self, series: torch.Tensor, mask: torch.Tensor, action: torch.Tensor | None = None,
                 style: torch.Tensor | None = None, two_branch: bool = True,
                 noise: tuple[torch.Tensor, torch.Tensor] | None = None,
-                base: torch.Tensor | None = None) -> dict[str, object]:
+                base: torch.Tensor | None = None) -> CVAEOutput:
         """Both training paths.
 
         Args:
@@ -307,8 +307,7 @@ class CVAE(nn.Module):
             base: optional (B, K, T) fill of the missing entries (linear interpolation of the given ones); with
                 ``cfg.residual`` it fills the encoder's input and the decoder predicts residuals from it.
         Returns:
-            dict with ``gen`` and ``rec`` (lists of four (B, K, T_s) outputs; ``gen`` is absent for one branch),
-            ``prior`` and ``posterior`` ((mu, logvar) pairs of shape (B, Z, T/8)).
+            `CVAEOutput`: both paths' four output scales (``gen`` None for one branch), the prior and posterior.
         """
         B, _, T = series.shape
         m = self.channel_mask(mask)
@@ -320,19 +319,16 @@ class CVAE(nn.Module):
         prior = self.encoder.gaussian(self.encoder.prior_head, feats[-1][:B])
         posterior = self.encoder.gaussian(self.encoder.posterior_head, feats[-1][B:])
         cond = self.decoder.condition(action, style, B, T, series.device)
-        out: dict[str, object] = {"prior": prior, "posterior": posterior}
         eps_q, eps_p = noise if noise is not None else (torch.randn_like(prior[0]), torch.randn_like(prior[0]))
         z_q = reparameterise(*posterior, eps_q)
         stands = self.stands(mask)
         if not two_branch:
-            out["rec"] = self.decoder(z_q, visible, cond, base, stands)
-            return out
+            return CVAEOutput(self.decoder(z_q, visible, cond, base, stands), prior, posterior)
         # Both branches in one decoder pass over 2B rows (fewer, larger ops; each row's result is its own)
         twice = lambda x: None if x is None else torch.cat([x, x])
         both = self.decoder(torch.cat([z_q, reparameterise(*prior, eps_p)]), [twice(v) for v in visible],
                             Condition(cond.length, cond.modulations, twice(cond.rows)), twice(base), twice(stands))
-        out["rec"], out["gen"] = [y[:B] for y in both], [y[B:] for y in both]
-        return out
+        return CVAEOutput([y[:B] for y in both], prior, posterior, gen=[y[B:] for y in both])
 
     @torch.no_grad()
     def posterior(self, series: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

@@ -170,7 +170,7 @@ class Trainer:
         """Series, base and model mask as tensors on the device (see `Representation.encode`)."""
         return _encode(self.data.representation, positions, mask, self.device, keep_missing)
 
-    def next_batch(self) -> dict[str, Any]:
+    def next_batch(self) -> L.TrainingBatch:
         """This rank's slice of the next global batch (same stream on every rank)."""
         tc, B = self.cfg.train, self.cfg.train.batch_size
         positions, labels = self.data.train.sample(B, self.rng, rotate=tc.rotate, mirror=tc.mirror)
@@ -190,11 +190,9 @@ class Trainer:
             return torch.from_numpy(v).to(self.device)
 
         series, base, model_mask = self.encode(positions[sl], mask[sl], keep_missing=True)
-        return {
-            "series": series, "base": base, "mask": model_mask,
-            "action": lab("action", True), "style": lab("style", True), "true_action": lab("action", False),
-            "noise": (eps[0][sl].to(self.device), eps[1][sl].to(self.device)),
-        }
+        return L.TrainingBatch(series, base, model_mask, action=lab("action", True), style=lab("style", True),
+                               true_action=lab("action", False),
+                               noise=(eps[0][sl].to(self.device), eps[1][sl].to(self.device)))
 
     # -------------------------------------------------------------------------------- one step
     def appearance_space(self, series: list[torch.Tensor]) -> list[torch.Tensor]:
@@ -218,7 +216,7 @@ class Trainer:
         dist.all_reduce(sums)
         return list(sums / self.ddp.world)
 
-    def train_step(self, batch: dict[str, Any]) -> dict[str, float]:
+    def train_step(self, batch: L.TrainingBatch) -> dict[str, float]:
         """One optimisation step of the generator, then of the critics; returns every loss term (and
         ``total``) averaged over the ranks."""
         tc = self.cfg.train
@@ -226,8 +224,8 @@ class Trainer:
         autocast = torch.autocast(self.device.type, dtype=torch.bfloat16) if self.bf16 else nullcontext()
         # The generator's loss reads the critics but never trains them: their weights' gradients are not built
         with autocast, frozen(self.critic_modules):
-            out = self.model_ddp(batch["series"], batch["mask"], batch["action"], batch["style"],
-                                 two_branch=tc.two_branch, noise=batch["noise"], base=batch["base"])
+            out = self.model_ddp(batch.series, batch.mask, batch.action, batch.style,
+                                 two_branch=tc.two_branch, noise=batch.noise, base=batch.base)
             total, logs = L.objective(out, batch, tc, self.appearance_space, self.critics, self.share)
         self._set_learning_rate()
         self.opt_g.zero_grad(set_to_none=True)
