@@ -35,8 +35,10 @@ _serial = itertools.count()
 
 
 def cases(n: int) -> settings:
-    """Hypothesis settings for a test of ``n`` examples in the ci profile (``LONG_SCALE`` times more in long)."""
-    return settings(max_examples=n if PROFILE == "ci" else n * LONG_SCALE)
+    """Hypothesis settings for a test of ``n`` examples in the ci profile (``LONG_SCALE`` times more in long), with
+    no per-example deadline: what an example may cost is a benchmark's business, and a shared machine's load made
+    Hypothesis's default 200 ms fail examples that pass alone."""
+    return settings(max_examples=n if PROFILE == "ci" else n * LONG_SCALE, deadline=None)
 
 
 def totals() -> dict[str, int]:
