@@ -97,7 +97,7 @@ def main(argv: list[str] | None = None) -> int:
               + " | ".join(f"{r['validation_mm'].get(t, float('nan')):.1f}" for t in tasks)
               + f" | {r['train']:.1f} | {r['k1']:.1f} | {r['k50']:.1f} |")
     print(f"\nvalidation: MPJPE (mm) on the missing entries, one sample per window; training at each run's own "
-          f"batch in float32 ({args.steps} steps x {args.rounds} rounds, median); synthesis: {REQUEST_FRAMES}-frame "
+          f"batch and precision ({args.steps} steps x {args.rounds} rounds, median); synthesis: {REQUEST_FRAMES}-frame "
           f"predict:25 request on a CMU test clip, median of {args.repeats} calls x {args.rounds} rounds")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps({"benchmark": "backbones", "cpu": hardware.facts(), "torch": torch.__version__,
